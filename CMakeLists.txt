@@ -66,6 +66,7 @@ add_library(vp_dem
   src/dem/particle_factory.cpp
   src/dem/particle_store.cpp
   src/dem/simulation.cpp
+  src/dem/simulation_non_finite.cpp
   src/dem/soil_bed.cpp
   src/dem/trajectory_csv.cpp
   src/dem/triangle_mesh.cpp

@@ -8,6 +8,8 @@
 # of each is kept, since a shared virtual machine's speed varies from minute to minute.
 # Prints every figure and the ratios; docs/benchmarks.md records its output.
 # Usage: bash scripts/bench_dem.sh   (after scripts/setup.sh build)
+# Before/after an engine change: VP_BENCH_BASELINE=/path/to/an/older/vp_dem_bench also runs that
+# binary in every round (interleaved) and prints its figures and the ratio to it.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 shared=${VP_SHARED:-$root/../shared}
@@ -25,6 +27,11 @@ for rep in $(seq "$repeats"); do
     echo "== round $rep of $repeats: vp_dem_bench --threads $t"
     /usr/bin/time -f "%M" -o "$work/rss$t" "$bench" --threads "$t" | tee "$work/vp$t.$rep.txt"
     grep -E '^[0-9.e+]+ particle-steps/s$' "$work/vp$t.$rep.txt" >> "$work/rate$t"
+    if [[ -n "${VP_BENCH_BASELINE:-}" ]]; then
+      echo "== round $rep of $repeats: baseline $VP_BENCH_BASELINE --threads $t"
+      "$VP_BENCH_BASELINE" --threads "$t" | tee "$work/base$t.$rep.txt"
+      grep -E '^[0-9.e+]+ particle-steps/s$' "$work/base$t.$rep.txt" >> "$work/baserate$t"
+    fi
   done
 done
 
@@ -51,6 +58,14 @@ for t in 1 2; do
   awk -v a="$(rate "$t")" -v b="$(lrate $t)" -v t="$t" -v m="$(cat "$work/rss$t")" -v lm="$(lrss $t)" \
     'BEGIN{printf "%d thread(s)/process(es): vp_dem %.4g, LIGGGHTS %.4g particle-steps/s, ratio %.2f; peak RSS vp_dem %d kB, LIGGGHTS %d kB\n", t, a, b, a/b, m, lm}'
 done
+if [[ -n "${VP_BENCH_BASELINE:-}" ]]; then
+  for t in 1 2; do
+    base=$(awk '{print $1}' "$work/baserate$t" | best)
+    awk -v a="$(rate "$t")" -v b="$base" -v l="$(lrate $t)" -v t="$t" \
+      'BEGIN{printf "%d thread(s): baseline %.4g particle-steps/s (ratio to LIGGGHTS %.2f); vp_dem / baseline %.3f\n", t, b, b/l, a/b}'
+  done
+  grep -E '^(mean height|mean contacts|translational kinetic)' "$work/base2.1.txt" | sed 's/^/baseline /'
+fi
 awk -v a="$vz" -v b="$lz" 'BEGIN{printf "mean height: vp_dem %.8g m, LIGGGHTS %.8g m, difference %.3f %%\n", a, b, 100*(a-b)/b}'
 awk -v a="$vcn" -v b="$lcpp" 'BEGIN{printf "mean contacts per particle: vp_dem %.6g, LIGGGHTS %.6g, difference %.2f %%\n", a, b, 100*(a-b)/b}'
 awk -v a="$vke" -v b="$lke" 'BEGIN{printf "kinetic energy: vp_dem %.8g J, LIGGGHTS %.8g J, difference %.2f %%\n", a, b, 100*(a-b)/b}'

@@ -12,7 +12,7 @@ namespace vp::dem {
 namespace {
 
 constexpr char kMagic[9] = "VPDEMCKP";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: several contacts per particle-wall group
 
 void put_settings(BinaryWriter& w, const SimulationSettings& s) {
   w.put(s.domain_min);
@@ -205,6 +205,8 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   sim.walls_.groups = r.get_vector<WallContactList::Group>();
   sim.walls_.triangles = r.get_vector<std::int32_t>();
   sim.walls_.range = r.get_vector<std::int64_t>();
+  sim.walls_.count_candidates();
+  sim.wall_scratch_.resize(settings.threads * sim.walls_.max_candidates);
   sim.time_ = r.get<double>();
   sim.next_id_ = r.get<std::int64_t>();
   sim.lost_ = r.get<std::int64_t>();
@@ -225,6 +227,10 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
        nl.history.size() != nl.partner.size() || nl.active.size() != nl.partner.size() ||
        nl.range.size() != std::size_t(settings.threads) + 1))
     r.fail("neighbour list does not match the particles");
+  for (const WallContactList::Group& g : sim.walls_.groups)
+    if (g.count < 0 || g.count > WallContactList::kMaxContacts || g.first < 0 || g.first > g.last ||
+        g.last > std::int64_t(sim.walls_.triangles.size()))
+      r.fail("wall contact group out of range");
   return sim;
 }
 

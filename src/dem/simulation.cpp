@@ -191,6 +191,15 @@ void Simulation::set_body_state(int body, const Vec3& position,
   b.update_world_vertices();
 }
 
+void Simulation::set_particle_velocity(std::size_t i, const Vec3& v, const Vec3& w) {
+  require(i < particles_.size() && particles_.clump[i] < 0,
+          "set_particle_velocity: slot " + std::to_string(i) +
+              " is not a free sphere (allowed: the free spheres among 0.." +
+              std::to_string(std::int64_t(particles_.size()) - 1) + ")");
+  particles_.velocity[i] = v;
+  particles_.omega[i] = w;
+}
+
 double Simulation::rayleigh_time_step() const {
   double t = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -209,6 +218,16 @@ void Simulation::check_time_step() const {
               num(settings_.max_rayleigh_fraction) + " of the Rayleigh time step " + num(tr) +
               " s of the smallest particle; allowed (0, " +
               num(settings_.max_rayleigh_fraction * tr) + "] s (or set allow_large_time_step)");
+}
+
+double Simulation::inverse_inertia(std::int32_t i, const Vec3& axis) const {
+  const std::int32_t k = particles_.clump[i];
+  if (k < 0) return particles_.inv_inertia[i];
+  const Vec3 inv = clumps_.inertia[k].cwiseInverse();
+  const double a2 = axis.squaredNorm();
+  if (!(a2 > 0.0)) return inv.maxCoeff();
+  const Vec3 u = clumps_.orientation[k].conjugate() * axis;  // body frame
+  return u.cwiseAbs2().dot(inv) / a2;
 }
 
 void Simulation::begin_wrench_window() {
@@ -280,6 +299,7 @@ void Simulation::rebuild() {
   walls_ = WallContactList{};
   walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, neighbors_.range);
   walls_.take_history(old_walls, new_to_old);
+  wall_scratch_.resize(settings_.threads * walls_.max_candidates);
 
   position_at_build_ = particles_.position;
   parallel_ = settings_.threads > 1 && particles_.size() >= settings_.parallel_min_particles;
@@ -333,6 +353,16 @@ void Simulation::process_pairs(ContactBatch& b, ContactModel model) {
     b.sz[m] = fresh ? 0.0 : h.shear.z();
     b.delta_max[m] = fresh ? 0.0 : h.delta_max;
   }
+  // A clump member rotates with its clump: its rolling cap uses the clump's inertia about the
+  // axis of the relative rolling rotation (contact_law.hpp).
+  if (clumps_.size() > 0)
+    for (int m = 0; m < count; ++m) {
+      const std::int32_t i = b.i[m], j = b.j[m];
+      if (particles_.clump[i] < 0 && particles_.clump[j] < 0) continue;
+      const Vec3 n(b.nx[m], b.ny[m], b.nz[m]), wr(b.wx[m], b.wy[m], b.wz[m]);
+      const Vec3 axis = wr - wr.dot(n) * n;
+      b.i_eff[m] = 1.0 / (inverse_inertia(i, axis) + inverse_inertia(j, axis));
+    }
   evaluate_contacts(coefficients_, model, settings_.time_step, b);
   ParticleStore& p = particles_;
   for (int m = 0; m < count; ++m) {
@@ -388,75 +418,67 @@ void Simulation::pair_contacts(std::int32_t first, std::int32_t last, bool bound
 }
 
 void Simulation::gather_wall(std::int64_t gi, ContactBatch& hm, ContactBatch& ee, Vec3* impulse,
-                             Vec3* angular_impulse) {
+                             Vec3* angular_impulse, WallHit* scratch) {
   WallContactList::Group& g = walls_.groups[gi];
   const std::int32_t i = g.particle;
   const MeshBody& body = bodies_[g.body];
   const Vec3& x = particles_.position[i];
-  double best = std::numeric_limits<double>::infinity();
-  Vec3 cp = Vec3::Zero();
-  std::int32_t best_tri = -1;
-  for (std::int64_t k = g.first; k < g.last; ++k) {
-    const auto& tri = body.mesh.triangles[walls_.triangles[k]];
-    const Vec3 q =
-        closest_point_on_triangle(x, body.world_vertices[tri[0]], body.world_vertices[tri[1]],
-                                  body.world_vertices[tri[2]])
-            .point;
-    const double d2 = (q - x).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      cp = q;
-      best_tri = walls_.triangles[k];
+  const double r = particles_.radius[i];
+  WallHit hits[WallContactList::kMaxContacts];
+  const int count = select_wall_contacts(walls_, g, body, x, r, scratch, hits);
+  if (count == 0 && g.count == 0) return;
+  Vec3 normals[WallContactList::kMaxContacts];
+  for (int c = 0; c < count; ++c) {
+    const double dist = std::sqrt(hits[c].distance2);
+    if (dist > 0.0) {
+      normals[c] = (x - hits[c].point) / dist;
+    } else {  // centre on the surface: the face normal
+      const auto& tri = body.mesh.triangles[hits[c].triangle];
+      const Vec3& a = body.world_vertices[tri[0]];
+      normals[c] =
+          (body.world_vertices[tri[1]] - a).cross(body.world_vertices[tri[2]] - a).normalized();
     }
   }
-  const double r = particles_.radius[i];
-  if (!(best < r * r)) {
-    if (!g.history.is_zero()) g.history = ContactHistory{};
-    return;
-  }
+  update_wall_contacts(g, hits, normals, count);
   const int pc = particles_.material[i] * n_materials_ + body.material;
   ContactBatch& b = eepa_pair_[pc] ? ee : hm;
-  const int m = b.count++;
-  b.pair[m] = pc;
-  const double dist = std::sqrt(best);
-  Vec3 n;
-  if (dist > 0.0) {
-    n = (x - cp) / dist;
-  } else {  // centre on the surface: the face normal
-    const auto& tri = body.mesh.triangles[best_tri];
-    const Vec3& a = body.world_vertices[tri[0]];
-    n = (body.world_vertices[tri[1]] - a).cross(body.world_vertices[tri[2]] - a).normalized();
-  }
+  const ContactModel model = eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin;
   const Vec3& w = particles_.omega[i];
-  const Vec3 v = particles_.velocity[i] - dist * w.cross(n) - body.point_velocity(cp);
   const Vec3 wr = w - body.omega;
-  b.nx[m] = n.x();
-  b.ny[m] = n.y();
-  b.nz[m] = n.z();
-  b.delta[m] = r - dist;
-  b.r_eff[m] = r;
-  b.m_eff[m] = particles_.mass[i];
-  b.i_eff[m] = 1.0 / particles_.inv_inertia[i];
-  b.vx[m] = v.x();
-  b.vy[m] = v.y();
-  b.vz[m] = v.z();
-  b.wx[m] = wr.x();
-  b.wy[m] = wr.y();
-  b.wz[m] = wr.z();
-  b.sx[m] = g.history.shear.x();
-  b.sy[m] = g.history.shear.y();
-  b.sz[m] = g.history.shear.z();
-  b.delta_max[m] = g.history.delta_max;
-  b.i[m] = i;
-  b.j[m] = g.body;
-  b.k[m] = gi;
-  b.arm_i[m] = dist;
-  b.cx[m] = cp.x();
-  b.cy[m] = cp.y();
-  b.cz[m] = cp.z();
-  if (b.count == ContactBatch::kCapacity)
-    scatter_walls(b, eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin, impulse,
-                  angular_impulse);
+  for (int c = 0; c < count; ++c) {
+    const Vec3& n = normals[c];
+    const Vec3& cp = hits[c].point;
+    const double dist = std::sqrt(hits[c].distance2);
+    const Vec3 v = particles_.velocity[i] - dist * w.cross(n) - body.point_velocity(cp);
+    const ContactHistory& h = g.contact[c].history;
+    const int m = b.count++;
+    b.pair[m] = pc;
+    b.nx[m] = n.x();
+    b.ny[m] = n.y();
+    b.nz[m] = n.z();
+    b.delta[m] = r - dist;
+    b.r_eff[m] = r;
+    b.m_eff[m] = particles_.mass[i];
+    b.i_eff[m] = 1.0 / inverse_inertia(i, wr - wr.dot(n) * n);
+    b.vx[m] = v.x();
+    b.vy[m] = v.y();
+    b.vz[m] = v.z();
+    b.wx[m] = wr.x();
+    b.wy[m] = wr.y();
+    b.wz[m] = wr.z();
+    b.sx[m] = h.shear.x();
+    b.sy[m] = h.shear.y();
+    b.sz[m] = h.shear.z();
+    b.delta_max[m] = h.delta_max;
+    b.i[m] = i;
+    b.j[m] = g.body;
+    b.k[m] = gi * WallContactList::kMaxContacts + c;
+    b.arm_i[m] = dist;
+    b.cx[m] = cp.x();
+    b.cy[m] = cp.y();
+    b.cz[m] = cp.z();
+    if (b.count == ContactBatch::kCapacity) scatter_walls(b, model, impulse, angular_impulse);
+  }
 }
 
 void Simulation::scatter_walls(ContactBatch& b, ContactModel model, Vec3* impulse,
@@ -473,7 +495,10 @@ void Simulation::scatter_walls(ContactBatch& b, ContactModel model, Vec3* impuls
     p.torque[i] += roll - b.arm_i[m] * n.cross(t);
     impulse[body] -= force;
     angular_impulse[body] -= (cp - bodies_[body].position).cross(force) + roll;
-    ContactHistory& h = walls_.groups[b.k[m]].history;
+    const std::int64_t k = b.k[m];
+    ContactHistory& h = walls_.groups[k / WallContactList::kMaxContacts]
+                            .contact[k % WallContactList::kMaxContacts]
+                            .history;
     h.shear = Vec3(b.sx[m], b.sy[m], b.sz[m]);
     h.delta_max = b.delta_max[m];
   }
@@ -505,8 +530,9 @@ void Simulation::compute_forces(bool accumulate) {
       ContactBatch& ee = batches_[2 * t + 1];
       Vec3* imp = &impulse[t * nb];
       Vec3* ang = &angular[t * nb];
+      WallHit* scratch = &wall_scratch_[t * walls_.max_candidates];
       for (std::int64_t g = walls_.range[t]; g < walls_.range[t + 1]; ++g)
-        gather_wall(g, hm, ee, imp, ang);
+        gather_wall(g, hm, ee, imp, ang, scratch);
       scatter_walls(hm, ContactModel::kHertzMindlin, imp, ang);
       scatter_walls(ee, ContactModel::kEepa, imp, ang);
     }
@@ -523,49 +549,65 @@ void Simulation::compute_forces(bool accumulate) {
 }
 
 double Simulation::kick_drift(bool close_previous) {
-  clump_kick_drift();
+  bool bad = clump_kick_drift();
   ParticleStore& p = particles_;
   const double dt = settings_.time_step, half = 0.5 * dt;
   const Vec3 g = settings_.gravity;
   const std::int64_t n = std::int64_t(p.size());
   double d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max   \
-                                                    : d2) \
+#pragma omp parallel for schedule(static) reduction(max                    \
+                                                    : d2) reduction(||     \
+                                                                    : bad) \
     num_threads(settings_.threads) if (parallel_)
   for (std::int64_t i = 0; i < n; ++i) {
     if (p.clump[i] < 0) {  // clump members were moved with their clump
       const Vec3 dv = half * (p.force[i] * p.inv_mass[i] + g);
       const Vec3 dw = (half * p.inv_inertia[i]) * p.torque[i];
+      Vec3 v = p.velocity[i] + dv, w = p.omega[i] + dw;
       if (close_previous) {  // the previous step's closing half kick, same forces
-        p.velocity[i] += dv;
-        p.omega[i] += dw;
+        v += dv;
+        w += dw;
       }
-      p.velocity[i] += dv;
-      p.omega[i] += dw;
-      p.position[i] += dt * p.velocity[i];
+      const Vec3 x = p.position[i] + dt * v;
+      // A non-finite state stops the run (throw_non_finite); the particle keeps its last
+      // finite state for the diagnostic.
+      if (!std::isfinite(x.sum() + v.sum() + w.sum())) {
+        bad = true;
+        continue;
+      }
+      p.velocity[i] = v;
+      p.omega[i] = w;
+      p.position[i] = x;
     }
     p.force[i].setZero();
     p.torque[i].setZero();
-    // A non-finite particle counts as infinitely far: the rebuild then removes it as lost.
-    const double e = (p.position[i] - position_at_build_[i]).squaredNorm();
-    d2 = std::max(d2, std::isnan(e) ? std::numeric_limits<double>::infinity() : e);
+    d2 = std::max(d2, (p.position[i] - position_at_build_[i]).squaredNorm());
   }
+  if (bad) throw_non_finite();
   return std::sqrt(d2);
 }
 
-void Simulation::kick() {
+bool Simulation::kick() {
   ParticleStore& p = particles_;
   const double half = 0.5 * settings_.time_step;
   const Vec3 g = settings_.gravity;
   const std::int64_t n = std::int64_t(p.size());
-#pragma omp parallel for schedule(static) num_threads(settings_.threads) if (parallel_)
+  bool bad = false;
+#pragma omp parallel for schedule(static) reduction(||     \
+                                                    : bad) \
+    num_threads(settings_.threads) if (parallel_)
   for (std::int64_t i = 0; i < n; ++i) {
     if (p.clump[i] >= 0) continue;
-    const Vec3 dv = half * (p.force[i] * p.inv_mass[i] + g);
-    const Vec3 dw = (half * p.inv_inertia[i]) * p.torque[i];
-    p.velocity[i] += dv;
-    p.omega[i] += dw;
+    const Vec3 v = p.velocity[i] + half * (p.force[i] * p.inv_mass[i] + g);
+    const Vec3 w = p.omega[i] + (half * p.inv_inertia[i]) * p.torque[i];
+    if (!std::isfinite(v.sum() + w.sum())) {
+      bad = true;
+      continue;
+    }
+    p.velocity[i] = v;
+    p.omega[i] = w;
   }
+  return bad;
 }
 
 void Simulation::index_clump_members() {
@@ -603,19 +645,28 @@ Eigen::Quaterniond rotate(const Eigen::Quaterniond& q, const Vec3& w, double dt)
 }
 }  // namespace
 
-void Simulation::clump_kick_drift() {
+bool Simulation::clump_kick_drift() {
   ClumpStore& c = clumps_;
   const double dt = settings_.time_step, half = 0.5 * dt;
+  bool bad = false;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.alive[k]) continue;
-    c.velocity[k] += half * (c.force[k] / c.mass[k] + settings_.gravity);
-    c.angular_momentum[k] += half * c.torque[k];
-    c.position[k] += dt * c.velocity[k];
+    const Vec3 v = c.velocity[k] + half * (c.force[k] / c.mass[k] + settings_.gravity);
+    const Vec3 l = c.angular_momentum[k] + half * c.torque[k];
+    const Vec3 x = c.position[k] + dt * v;
+    if (!std::isfinite(x.sum() + v.sum() + l.sum())) {  // kept as it was, see kick_drift
+      bad = true;
+      continue;
+    }
+    c.velocity[k] = v;
+    c.angular_momentum[k] = l;
+    c.position[k] = x;
     const Eigen::Quaterniond q = c.orientation[k];
     const Eigen::Quaterniond q_mid = rotate(q, c.omega(k, q), half);
     c.orientation[k] = rotate(q, c.omega(k, q_mid), dt);
     update_members(k);
   }
+  return bad;
 }
 
 void Simulation::sum_clump_forces() {
@@ -633,15 +684,23 @@ void Simulation::sum_clump_forces() {
   }
 }
 
-void Simulation::clump_kick() {
+bool Simulation::clump_kick() {
   ClumpStore& c = clumps_;
   const double half = 0.5 * settings_.time_step;
+  bool bad = false;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.alive[k]) continue;
-    c.velocity[k] += half * (c.force[k] / c.mass[k] + settings_.gravity);
-    c.angular_momentum[k] += half * c.torque[k];
+    const Vec3 v = c.velocity[k] + half * (c.force[k] / c.mass[k] + settings_.gravity);
+    const Vec3 l = c.angular_momentum[k] + half * c.torque[k];
+    if (!std::isfinite(v.sum() + l.sum())) {
+      bad = true;
+      continue;
+    }
+    c.velocity[k] = v;
+    c.angular_momentum[k] = l;
     update_members(k);
   }
+  return bad;
 }
 
 void Simulation::step(std::int64_t steps) {
@@ -670,10 +729,10 @@ void Simulation::step(std::int64_t steps) {
     if (moved + body_move > 0.5 * settings_.skin) rebuild();
     compute_forces(true);
     sum_clump_forces();
-    clump_kick();
     time_ += settings_.time_step;
+    if (clump_kick()) throw_non_finite();
   }
-  if (steps > 0) kick();
+  if (steps > 0 && kick()) throw_non_finite();
 }
 
 std::int64_t Simulation::contact_count() const {

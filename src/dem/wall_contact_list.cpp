@@ -49,14 +49,20 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
   for (std::size_t k = 0; k < hits.size(); ++k) {
     triangles[k] = hits[k][2];
     if (groups.empty() || groups.back().particle != hits[k][0] || groups.back().body != hits[k][1])
-      groups.push_back({hits[k][0], hits[k][1], std::int64_t(k), std::int64_t(k), {}});
+      groups.push_back({hits[k][0], hits[k][1], std::int64_t(k), std::int64_t(k), 0, {}});
     groups.back().last = std::int64_t(k) + 1;
   }
+  count_candidates();
   range.resize(particle_range.size());
   for (std::size_t t = 0; t < particle_range.size(); ++t)
     range[t] = std::lower_bound(groups.begin(), groups.end(), particle_range[t],
                                 [](const Group& gr, std::int32_t i) { return gr.particle < i; }) -
                groups.begin();
+}
+
+void WallContactList::count_candidates() {
+  max_candidates = 0;
+  for (const Group& gr : groups) max_candidates = std::max(max_candidates, gr.last - gr.first);
 }
 
 void WallContactList::take_history(const WallContactList& old,
@@ -66,9 +72,97 @@ void WallContactList::take_history(const WallContactList& old,
     const auto it = std::lower_bound(
         old.groups.begin(), old.groups.end(), key,
         [](const Group& o, const auto& k) { return std::make_tuple(o.particle, o.body) < k; });
-    if (it != old.groups.end() && it->particle == std::get<0>(key) && it->body == gr.body)
-      gr.history = it->history;
+    if (it == old.groups.end() || it->particle != std::get<0>(key) || it->body != gr.body) continue;
+    gr.count = it->count;
+    std::copy(it->contact, it->contact + it->count, gr.contact);
   }
+}
+
+namespace {
+
+// Hit order of step 2: class, then distance, then triangle index.
+bool before(const WallHit& a, const WallHit& b) {
+  if (a.order != b.order) return a.order < b.order;
+  if (a.distance2 != b.distance2) return a.distance2 < b.distance2;
+  return a.triangle < b.triangle;
+}
+
+bool was_in_contact(const WallContactList::Group& g, std::int32_t triangle) {
+  for (int c = 0; c < g.count; ++c)
+    if (g.contact[c].triangle == triangle) return true;
+  return false;
+}
+
+}  // namespace
+
+int select_wall_contacts(const WallContactList& list, const WallContactList::Group& g,
+                         const MeshBody& body, const Vec3& x, double r, WallHit* scratch,
+                         WallHit* out) {
+  const std::vector<Vec3>& v = body.world_vertices;
+  int hits = 0;
+  for (std::int64_t k = g.first; k < g.last; ++k) {
+    const std::int32_t t = list.triangles[k];
+    const auto& tri = body.mesh.triangles[t];
+    const TrianglePoint q = closest_point_on_triangle(x, v[tri[0]], v[tri[1]], v[tri[2]]);
+    const double d2 = (q.point - x).squaredNorm();
+    if (!(d2 < r * r)) continue;
+    const int order = q.feature == TriangleFeature::kFace ? 0 : was_in_contact(g, t) ? 1 : 2;
+    WallHit h{q.point, d2, t, order};
+    int m = hits++;  // insertion into the sorted scratch list (a handful of hits)
+    for (; m > 0 && before(h, scratch[m - 1]); --m) scratch[m] = scratch[m - 1];
+    scratch[m] = h;
+  }
+  const double tol2 = 1e-16 * r * r;  // (1e-8 r)^2
+  int taken = 0;
+  for (int k = 0; k < hits && taken < WallContactList::kMaxContacts; ++k) {
+    bool duplicate = false;
+    for (int a = 0; a < taken && !duplicate; ++a) {
+      const auto& tri = body.mesh.triangles[out[a].triangle];
+      const Vec3 p =
+          closest_point_on_triangle(scratch[k].point, v[tri[0]], v[tri[1]], v[tri[2]]).point;
+      duplicate = (p - scratch[k].point).squaredNorm() <= tol2;
+    }
+    if (!duplicate) out[taken++] = scratch[k];
+  }
+  return taken;
+}
+
+void update_wall_contacts(WallContactList::Group& g, const WallHit* hits, const Vec3* normals,
+                          int count) {
+  constexpr double kCosMaxTurn = 0.5;  // 60 deg
+  const int old_count = g.count;
+  WallContact old[WallContactList::kMaxContacts];
+  bool used[WallContactList::kMaxContacts] = {};
+  std::copy(g.contact, g.contact + old_count, old);
+  WallContact* next = g.contact;
+  int inherit[WallContactList::kMaxContacts];
+  for (int c = 0; c < count; ++c) {
+    inherit[c] = -1;
+    for (int o = 0; o < old_count; ++o)
+      if (old[o].triangle == hits[c].triangle) {
+        inherit[c] = o;
+        used[o] = true;
+      }
+  }
+  for (int c = 0; c < count; ++c) {
+    if (inherit[c] >= 0) continue;
+    double best = kCosMaxTurn;
+    for (int o = 0; o < old_count; ++o) {
+      if (used[o]) continue;
+      const double cosine = old[o].normal.dot(normals[c]);
+      if (cosine > best) {
+        best = cosine;
+        inherit[c] = o;
+      }
+    }
+    if (inherit[c] >= 0) used[inherit[c]] = true;
+  }
+  for (int c = 0; c < count; ++c) {
+    next[c].triangle = hits[c].triangle;
+    next[c].normal = normals[c];
+    next[c].history = inherit[c] >= 0 ? old[inherit[c]].history : ContactHistory{};
+  }
+  g.count = count;
 }
 
 }  // namespace vp::dem

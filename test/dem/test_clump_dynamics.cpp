@@ -162,3 +162,57 @@ TEST(ClumpDynamics, BadClumpsAreRejected) {
             }).find("moments of inertia"),
             std::string::npos);
 }
+
+// Rolling resistance on a clump member uses the clump's inertia about the rolling axis. A
+// vertical dumbbell (two spheres r = 4 mm, centres 10 mm either side of the centre of mass, so
+// I about a horizontal axis is 2 (2/5 m_s r^2 + m_s d^2), 17 times 2/5 M r^2) stands with its
+// lower sphere on a plate, and then on a heavy free sphere, spinning at w0 = 0.01 rad/s about
+// the horizontal y axis; no gravity, no sliding friction, rolling friction large enough that
+// the constant directional torque is capped at I |w| / dt, the torque that stops the relative
+// rotation in one step (contact_law.hpp). Velocity Verlet with that torque halves w at the
+// first half kick, leaves w0/4 after one step and 0 after two, never reversing it. With the
+// sphere's 2/5 M r^2 in the cap (17 times too small) w would still be about 0.94 w0.
+TEST(ClumpDynamics, RollingCapUsesTheClumpInertia) {
+  const double r = 0.004, d = 0.010, density = 1200.0, w0 = 0.01, delta = 1e-5;
+  const double ms = density * 4.0 / 3.0 * M_PI * r * r * r;
+  const double ix = 2 * 0.4 * ms * r * r, iy = 2 * (0.4 * ms * r * r + ms * d * d);
+  for (const bool on_sphere : {false, true}) {
+    vp::dem::MaterialTable t;
+    const int maize =
+        t.add_material(vp::dem::material_from_shear_modulus("maize", density, 1.4e7, 0.4));
+    const int heavy =
+        t.add_material(vp::dem::material_from_shear_modulus("heavy", 1e6, 1.4e7, 0.4));
+    vp::dem::MaterialPair p;
+    p.restitution = 0.5;
+    p.static_friction = 0.0;
+    p.rolling_friction = 1.0;
+    for (int a : {maize, heavy})
+      for (int b : {maize, heavy}) t.set_pair(a, b, p);
+    vp::dem::SimulationSettings s;
+    s.domain_min = Vec3(-0.05, -0.05, -0.05);
+    s.domain_max = Vec3(0.05, 0.05, 0.1);
+    s.gravity = Vec3::Zero();
+    s.time_step = 1e-5;
+    Simulation sim(t, s);
+    if (on_sphere) {
+      const double big = 0.02;
+      sim.add_sphere(Vec3(0, 0, -big), big, heavy);
+    } else {
+      vp::dem::TriangleMesh plate;
+      plate.vertices = {{-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0.05, 0.05, 0}, {-0.05, 0.05, 0}};
+      plate.triangles = {{0, 1, 2}, {0, 2, 3}};
+      sim.add_mesh_body("plate", plate, heavy);
+    }
+    // Body x (the dumbbell's axis) turned onto world z.
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitY()));
+    const int c = sim.add_clump({Vec3(-d, 0, 0), Vec3(d, 0, 0)}, {r, r}, 2 * ms, Vec3(ix, iy, iy),
+                                maize, Vec3(0, 0, r - delta + d), q, Vec3::Zero(), Vec3(0, w0, 0));
+    const auto& cl = sim.clumps();
+    sim.step(1);
+    EXPECT_NEAR(cl.omega(c, cl.orientation[c]).y(), w0 / 4, 1e-4 * w0)
+        << (on_sphere ? "on the sphere" : "on the plate");
+    sim.step(1);
+    EXPECT_NEAR(cl.omega(c, cl.orientation[c]).y(), 0.0, 1e-4 * w0)
+        << (on_sphere ? "on the sphere" : "on the plate");
+  }
+}

@@ -1,9 +1,12 @@
 // Mesh walls of the DEM engine against theory: the force of a sphere on a flat or convex
-// triangulated surface is continuous across shared edges and vertices (one contact per body,
-// the nearest triangle, Hertz force of that single contact), the impulse and angular impulse
-// reported for a moving body balance the momentum given to the particles, a moving wall drags
-// a sphere by friction (mu g while sliding, 2/7 of the belt speed when rolling), and the pose
-// of a body (rotation and translation) is the one the contacts see.
+// triangulated surface is continuous across shared edges and vertices (one contact there, the
+// Hertz force of that single contact), while at a concave corner of one body (a V-groove, an
+// inside corner) the sphere feels each face it penetrates with that face's normal; the
+// tangential history follows a sphere rolling across a shared edge; the impulse and angular
+// impulse reported for a moving body balance the momentum given to the particles; a moving
+// wall drags a sphere by friction (mu g while sliding, 2/7 of the belt speed when rolling),
+// a spinning one through its velocity w x r at the contact point; and the pose of a body
+// (rotation and translation) is the one the contacts see.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -437,6 +440,210 @@ TEST(MeshWalls, RotatingBodyPose) {
   const Eigen::Matrix3d rot1 = q1.toRotationMatrix();
   for (std::size_t k = 0; k < plate.vertices.size(); ++k)
     EXPECT_LE((mb.world_vertices[k] - (rot1 * plate.vertices[k] + mb.position)).norm(), 1e-14);
+}
+
+}  // namespace
+
+namespace {
+
+// ---- 6. concave corners of one body ----
+
+// Two rectangles joined along a line, as one mesh body: faces with outward normals n1 and n2.
+TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b) {
+  TriangleMesh m = a;
+  const int base = int(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (auto t : b.triangles) m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return m;
+}
+
+// Hertz overlap of a sphere on a wall under load f: delta = (f / ((4/3) E* sqrt(r)))^(2/3).
+double hertz_overlap(double e_star, double r, double f) {
+  return std::pow(f / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+}
+
+// The contacts of the group of particle slot i, if any.
+const vp::dem::WallContactList::Group* group_of(const Simulation& sim, int i) {
+  for (const auto& g : sim.wall_contacts().groups)
+    if (g.particle == i) return &g;
+  return nullptr;
+}
+
+// A sphere in a 90-degree V-groove (faces at +-45 deg about the y axis, one mesh body), placed
+// at rest where each face carries m g / (2 cos 45 deg), the Hertz overlap of that load: over
+// 1 s it feels both faces (two contacts, each along its face normal), the overlaps stay the
+// Hertz overlap of that load within 1 %, and it does not drift along or across the groove.
+// With one contact per body it would sink into the other face.
+TEST(MeshWalls, SphereRestsInVGrooveOnBothFaces) {
+  const double r = 0.005, dt = 1e-5, g = 9.81;
+  const Material mat = make_material("grain", 2500, 1e7, 0.3);
+  SimulationSettings s = zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt);
+  s.gravity = Vec3(0, 0, -g);
+  Simulation sim(one_material(mat, make_pair(0.3, 0.5)), s);
+  const double l = 0.04;  // face length along the slope
+  const Vec3 down_left = Vec3(1, 0, 1).normalized() * l, along(0, 0.08, 0);
+  // Left face rises to -x, right face to +x; both face up into the groove.
+  const TriangleMesh left =
+      vp::dem::rectangle_mesh(Vec3(0, -0.04, 0), along, Vec3(-down_left.x(), 0, down_left.z()));
+  const TriangleMesh right = vp::dem::rectangle_mesh(Vec3(0, -0.04, 0), down_left, along);
+  sim.add_mesh_body("groove", merged(left, right), 0);
+  const double mass = mat.density * 4.0 / 3.0 * kPi * r * r * r;
+  const double e_star = effective_modulus(mat, mat);
+  const double load = mass * g / (2.0 * std::cos(kPi / 4));
+  const double delta = hertz_overlap(e_star, r, load);
+  // Distance to each face r - delta; the centre is on the groove's axis plane x = 0.
+  const std::int64_t id = sim.add_sphere(Vec3(0, 0, (r - delta) * std::sqrt(2.0)), r, 0);
+  const Vec3 n_left = Vec3(1, 0, 1).normalized(), n_right = Vec3(-1, 0, 1).normalized();
+  for (int k = 0; k < 100; ++k) {
+    sim.step(1000);
+    const ParticleStore& p = sim.particles();
+    const int i = slot_of(p, id);
+    const Vec3 x = p.position[i];
+    for (const Vec3& n : {n_left, n_right})
+      EXPECT_NEAR(r - x.dot(n), delta, 0.01 * delta) << "overlap at t = " << sim.time();
+    EXPECT_LT(std::abs(x.x()), 1e-3 * delta) << "drift across at t = " << sim.time();
+    EXPECT_LT(std::abs(x.y()), 1e-3 * delta) << "drift along at t = " << sim.time();
+    const auto* gr = group_of(sim, i);
+    ASSERT_NE(gr, nullptr);
+    ASSERT_EQ(gr->count, 2) << "contacts at t = " << sim.time();
+    const Vec3 a = gr->contact[0].normal, b = gr->contact[1].normal;
+    EXPECT_NEAR(std::max(a.dot(n_left), b.dot(n_left)), 1.0, 1e-9);
+    EXPECT_NEAR(std::max(a.dot(n_right), b.dot(n_right)), 1.0, 1e-9);
+  }
+  // Each face's Hertz force of the final overlap is the load.
+  const Vec3 x = sim.particles().position[slot_of(sim.particles(), id)];
+  for (const Vec3& n : {n_left, n_right})
+    EXPECT_NEAR(hertz(e_star, r, r - x.dot(n)), load, 0.01 * load);
+}
+
+// A sphere pushed into the inside corner of an L (floor z = 0 for x > 0, wall x = 0 for
+// z > 0, one body) by a load F along (-1, 0, -1)/sqrt(2) (gravity pointing into the corner),
+// frictionless so that the faces share the load in one way only: each carries F / sqrt(2), so
+// the overlap with each is the Hertz overlap of that load and no deeper; over 10,000 steps
+// both contacts keep their triangles and face normals.
+TEST(MeshWalls, SpherePushedIntoInsideCornerFeelsBothFaces) {
+  const double r = 0.005, dt = 1e-5, g = 50.0;
+  const Material mat = make_material("grain", 2500, 1e7, 0.3);
+  SimulationSettings s = zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt);
+  s.gravity = Vec3(-1, 0, -1).normalized() * g;
+  Simulation sim(one_material(mat, make_pair(0.3, 0.0)), s);
+  const TriangleMesh floor = vp::dem::rectangle_mesh(Vec3(0, -0.04, 0), {0.05, 0, 0}, {0, 0.08, 0});
+  const TriangleMesh wall = vp::dem::rectangle_mesh(Vec3(0, -0.04, 0), {0, 0.08, 0}, {0, 0, 0.05});
+  sim.add_mesh_body("corner", merged(floor, wall), 0);
+  const double mass = mat.density * 4.0 / 3.0 * kPi * r * r * r;
+  const double e_star = effective_modulus(mat, mat);
+  const double delta = hertz_overlap(e_star, r, mass * g / std::sqrt(2.0));
+  // Start 20 % further out than the rest overlap: it is pushed in and settles.
+  const std::int64_t id = sim.add_sphere(Vec3(r - 0.8 * delta, 0.003, r - 0.8 * delta), r, 0);
+  sim.step(2000);
+  std::int32_t tri[2] = {-1, -1};
+  for (int k = 0; k < 100; ++k) {
+    sim.step(100);
+    const ParticleStore& p = sim.particles();
+    const int i = slot_of(p, id);
+    const Vec3 x = p.position[i];
+    EXPECT_NEAR(r - x.x(), delta, 0.01 * delta) << "wall overlap at t = " << sim.time();
+    EXPECT_NEAR(r - x.z(), delta, 0.01 * delta) << "floor overlap at t = " << sim.time();
+    const auto* gr = group_of(sim, i);
+    ASSERT_NE(gr, nullptr);
+    ASSERT_EQ(gr->count, 2) << "contacts at t = " << sim.time();
+    const int floor_contact = gr->contact[0].normal.z() > 0.5 ? 0 : 1;
+    EXPECT_NEAR(gr->contact[floor_contact].normal.z(), 1.0, 1e-12);
+    EXPECT_NEAR(gr->contact[1 - floor_contact].normal.x(), 1.0, 1e-12);
+    if (k == 0) {
+      tri[0] = gr->contact[floor_contact].triangle;
+      tri[1] = gr->contact[1 - floor_contact].triangle;
+    }
+    EXPECT_EQ(gr->contact[floor_contact].triangle, tri[0]) << "floor contact changed triangle";
+    EXPECT_EQ(gr->contact[1 - floor_contact].triangle, tri[1]) << "wall contact changed triangle";
+  }
+}
+
+// ---- 7. history across an edge ----
+
+// A sphere rolls without slipping down a plate tilted by atan 0.2 (gravity tilted along -x;
+// mu = 0.5, no rolling friction): static friction holds f = (2/7) m g_x in the tangential
+// spring while the contact point moves over the plate. The plate is two triangles with a
+// shared diagonal that the sphere rolls across after 8 mm. The contact moves to the other
+// triangle and its spring with it: f stays (2/7) m g_x within 2 % at every step (a spring
+// restarted from zero there would let the sphere slip until it had stretched again).
+TEST(MeshWalls, TangentialHistoryFollowsTheSphereAcrossAnEdge) {
+  const double r = 0.005, dt = 1e-5, g = 9.81, tilt = 0.2;
+  const Material mat = make_material("grain", 2500, 1e7, 0.3);
+  SimulationSettings s = zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt);
+  s.gravity = Vec3(-tilt, 0, -1).normalized() * g;
+  Simulation sim(one_material(mat, make_pair(0.5, 0.5)), s);
+  // Square [-0.03, 0.03]^2: triangles (0, 1, 2) and (0, 2, 3); the diagonal is x = y.
+  TriangleMesh plate;
+  plate.vertices = {{-0.03, -0.03, 0}, {0.03, -0.03, 0}, {0.03, 0.03, 0}, {-0.03, 0.03, 0}};
+  plate.triangles = {{0, 1, 2}, {0, 2, 3}};
+  sim.add_mesh_body("plate", plate, 0);
+  const double mass = mat.density * 4.0 / 3.0 * kPi * r * r * r;
+  const double gz = g / std::sqrt(1 + tilt * tilt), gx = tilt * gz;
+  const double delta = hertz_overlap(effective_modulus(mat, mat), r, mass * gz);
+  // Start at (0.004, -0.004), over triangle (0, 1, 2); rolling in -x it meets the diagonal at
+  // x = -0.004, after 8 mm (t = 0.108 s at a = (5/7) g_x).
+  const std::int64_t id = sim.add_sphere(Vec3(0.004, -0.004, r - delta), r, 0);
+  const double f = 2.0 / 7.0 * mass * gx;
+  auto triangle = [&]() {
+    const auto* gr = group_of(sim, slot_of(sim.particles(), id));
+    return gr && gr->count == 1 ? gr->contact[0].triangle : -1;
+  };
+  sim.step(2000);  // the spring's start-up transient decays
+  ASSERT_EQ(triangle(), 0);
+  double worst = 0.0;
+  for (int k = 0; k < 13000; ++k) {  // to t = 0.15 s, x = -0.011 m
+    sim.step(1);
+    const ParticleStore& p = sim.particles();
+    const Vec3& force = p.force[slot_of(p, id)];
+    worst = std::max(worst, std::hypot(force.x() - f, force.y()));
+  }
+  EXPECT_EQ(triangle(), 1) << "the sphere is over the other triangle";
+  EXPECT_LT(worst, 0.02 * f) << "largest deviation of the friction force from (2/7) m g_x";
+  const ParticleStore& p = sim.particles();
+  EXPECT_LT(p.position[slot_of(p, id)].x(), -0.008) << "rolled across the diagonal";
+}
+
+// ---- 8. rotating wall velocity in the contact ----
+
+// A square plate spinning about its normal (z, through its centre) at w = 10 rad/s under a
+// sphere resting on it at rho = 0.05 m from the axis (mu = 0.5): the plate's surface moves at
+// w x (c - p) = w rho under the sphere, so the sphere slides and the friction on it is
+// mu m g along w x (c - p), the plate feeding the torque -mu m g rho about its axis. A wall
+// velocity without the w x r term would give no force at all.
+TEST(MeshWalls, SpinningDiscDragsARestingSphere) {
+  const double r = 0.005, dt = 1e-5, g = 9.81, mu = 0.5, w = 10.0, rho = 0.05;
+  const Material mat = make_material("grain", 2500, 1e7, 0.3);
+  SimulationSettings s = zero_gravity(Vec3(-0.2, -0.2, -0.1), Vec3(0.2, 0.2, 0.1), dt);
+  s.gravity = Vec3(0, 0, -g);
+  Simulation sim(one_material(mat, make_pair(0.5, mu)), s);
+  const int disc = sim.add_mesh_body(
+      "disc", vp::dem::rectangle_mesh(Vec3(-0.1, -0.1, 0), {0.2, 0, 0}, {0, 0.2, 0}), 0);
+  const double mass = mat.density * 4.0 / 3.0 * kPi * r * r * r;
+  const double delta = hertz_overlap(effective_modulus(mat, mat), r, mass * g);
+  const std::int64_t id = sim.add_sphere(Vec3(rho, 0, r - delta), r, 0);
+  sim.step(1000);  // at rest on the still plate
+  sim.set_body_state(disc, Vec3::Zero(), Eigen::Quaterniond::Identity(), Vec3::Zero(),
+                     Vec3(0, 0, w));
+  sim.step(20);
+  for (int k = 0; k < 5; ++k) {
+    sim.begin_wrench_window();
+    sim.step(1);
+    const ParticleStore& p = sim.particles();
+    const int i = slot_of(p, id);
+    const Vec3 foot(p.position[i].x(), p.position[i].y(), 0.0);
+    const Vec3 surface = Vec3(0, 0, w).cross(foot);  // plate velocity under the sphere
+    const Vec3 slip = surface - (p.velocity[i] - r * p.omega[i].cross(Vec3(0, 0, -1)));
+    const Vec3 ft(p.force[i].x(), p.force[i].y(), 0.0);
+    EXPECT_NEAR(ft.norm(), mu * p.force[i].z(), 1e-9 * mu * mass * g) << "Coulomb limit";
+    EXPECT_NEAR(ft.norm(), mu * mass * g, 0.01 * mu * mass * g);
+    EXPECT_LT(std::acos(std::min(1.0, ft.normalized().dot(slip.normalized()))), 1e-6)
+        << "force along the slip";
+    EXPECT_LT(std::acos(std::min(1.0, ft.normalized().dot(surface.normalized()))), 0.01);
+    const vp::dem::BodyWrench wr = sim.body_wrench(disc);
+    EXPECT_NEAR(wr.torque.z(), -foot.cross(ft).z(), 1e-6 * mu * mass * g * rho);
+    EXPECT_NEAR(wr.torque.z(), -mu * mass * g * rho, 0.01 * mu * mass * g * rho);
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -210,6 +211,52 @@ TEST(Simulation, LostParticlesAreRemovedAndCounted) {
   sim.step(10);  // goes on without them
   EXPECT_EQ(sim.particles().size(), 4u);
   EXPECT_EQ(sim.lost_particles(), 5);
+}
+
+// A non-finite state stops the run: no gravity, a lone sphere and a pair overlapping by 10 %
+// of the radius, one step taken; then a NaN velocity is given to the lone sphere (no overlap:
+// the message names a non-finite input) or to one of the pair (the message names the 10 %
+// overlap). Either way step() throws DemError naming the particle id, its position, the step
+// and sim time, its material and radius and the time step against its Rayleigh step; nothing
+// is counted as lost.
+TEST(Simulation, NonFiniteVelocityStopsTheRun) {
+  SimulationSettings s;
+  s.domain_min = Vec3::Zero();
+  s.domain_max = Vec3(0.1, 0.1, 0.1);
+  s.gravity = Vec3::Zero();
+  s.time_step = 1e-6;
+  const double r = 0.002;
+  for (const bool in_overlap : {false, true}) {
+    Simulation sim(one_material(make_material("loam")), s);
+    const std::int64_t lone = sim.add_sphere({0.02, 0.05, 0.05}, r, 0);
+    const std::int64_t a = sim.add_sphere({0.07, 0.05, 0.05}, r, 0);
+    sim.add_sphere({0.07 + 1.9 * r, 0.05, 0.05}, r, 0);
+    sim.step(1);
+    const std::int64_t target = in_overlap ? a : lone;
+    std::size_t slot = 0;
+    while (sim.particles().id[slot] != target) ++slot;
+    const Vec3 where = sim.particles().position[slot];
+    sim.set_particle_velocity(slot, Vec3(kNaN, 0, 0), Vec3::Zero());
+    const std::string msg = dem_error_of([&] { sim.step(3); });
+    EXPECT_HAS(msg, "non-finite state after step 1 (t = 1e-06 s)");
+    EXPECT_HAS(msg, "particle id " + std::to_string(target) + " at (" + num(where.x()) + ", " +
+                        num(where.y()) + ", " + num(where.z()) + ") m: velocity (nan, 0, 0)");
+    EXPECT_HAS(msg, "Material 'loam', sphere radius 0.002 m");
+    const Material m = make_material("loam");
+    const double tr = vp::dem::rayleigh_time_step(r, m.density, m.shear_modulus, m.poisson_ratio);
+    EXPECT_HAS(msg, "the time step 1e-06 s is " + num(1e-6 / tr) +
+                        " of this sphere's Rayleigh time step " + num(tr) + " s");
+    std::smatch overlap;
+    if (in_overlap) {
+      ASSERT_TRUE(
+          std::regex_search(msg, overlap, std::regex("an overlap of ([0-9.]+) % of the radius")))
+          << msg;
+      EXPECT_NEAR(std::stod(overlap[1]), 10.0, 0.01);
+    } else {
+      EXPECT_HAS(msg, "no overlap above 5 % of the radius, so a non-finite input");
+    }
+    EXPECT_EQ(sim.lost_particles(), 0);
+  }
 }
 
 // ---- 8. Rayleigh time step ----

@@ -10,8 +10,6 @@ namespace vp::dem {
 struct ContactHistory {
   Vec3 shear = Vec3::Zero();
   double delta_max = 0.0;
-
-  bool is_zero() const { return delta_max == 0.0 && shear.isZero(0.0); }
 };
 
 }  // namespace vp::dem

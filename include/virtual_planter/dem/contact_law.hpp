@@ -11,7 +11,10 @@
 //   rolling (constant directional torque, model A of Ai et al. 2011, "Assessment of rolling
 //   resistance models in discrete element simulations", Powder Technology 206, 269-282):
 //     T_r = -min(mu_r (k_n delta) R* / |w_rel|, I_eff / dt) w_t,   w_t = w_rel minus its
-//     component along n,  I_eff = 1/(1/I_i + 1/I_j) (sphere-wall: I_i).
+//     component along n,  I_eff = 1/(1/I_i + 1/I_j) (sphere-wall: I_i), with I of each body
+//     about the axis u = w_t/|w_t|: 2/5 m r^2 for a free sphere, and for a clump member its
+//     clump's 1/(u^T R I_c^-1 R^T u) (principal moments I_c, orientation R), the inertia that
+//     the torque, a couple on the clump, actually turns (Simulation::inverse_inertia).
 //   The cap I_eff |w_t| / dt is the torque that stops the relative rotation in one step: without
 //   it the constant torque overshoots zero relative rotation and reverses every step (the
 //   chattering Ai et al. describe for model A at rest), which with many contacts per sphere

@@ -20,7 +20,8 @@ struct ParticleStore {
   std::vector<double> radius;       // m
   std::vector<double> mass;         // kg
   std::vector<double> inv_mass;     // 1/kg
-  std::vector<double> inv_inertia;  // 1/(kg m^2), solid sphere: I = 2/5 m r^2
+  std::vector<double> inv_inertia;  // 1/(kg m^2), solid sphere: I = 2/5 m r^2 (clump
+                                    // members: unused, their clump's inertia applies)
   std::vector<std::int32_t> material;
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> clump;  // owning clump (clump_store.hpp), -1 for a free sphere

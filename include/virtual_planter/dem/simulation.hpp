@@ -11,6 +11,14 @@
 //
 // Time step: refused (DemError) above max_rayleigh_fraction of the smallest particle's Rayleigh
 // time step (rayleigh_time_step.hpp) unless allow_large_time_step is set.
+//
+// A non-finite position, velocity, angular velocity, force or torque is an error, never a lost
+// particle: the step that meets one throws DemError naming the particle (its id) or clump, its
+// last finite position, the step and sim time, its material and radius, and the likely cause:
+// the time step against that sphere's Rayleigh step, and its largest overlap when that exceeds
+// kOverlapWarningFraction of its radius. The simulation must not be stepped after that error.
+// Particles that leave the domain are removed at the next neighbour build and counted
+// (lost_particles()).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -46,6 +54,10 @@ struct SimulationSettings {
 
 class Simulation {
  public:
+  // Overlaps beyond this fraction of the radius are named as the likely cause of a non-finite
+  // state (Hertz contacts of a well-posed DEM stay below about 1 %).
+  static constexpr double kOverlapWarningFraction = 0.05;
+
   // Checks every material and pair (DemError naming the bad one and the allowed range).
   Simulation(const MaterialTable& materials, const SimulationSettings& settings);
 
@@ -68,10 +80,15 @@ class Simulation {
   void set_body_state(int body, const Vec3& position, const Eigen::Quaterniond& orientation,
                       const Vec3& velocity, const Vec3& omega);
 
+  // Sets the velocity and angular velocity of particle slot i (a free sphere), as they are: a
+  // non-finite value stops the next step with the diagnostic above. DemError for an unknown
+  // slot or a clump member.
+  void set_particle_velocity(std::size_t i, const Vec3& v, const Vec3& w);
+
   void step(std::int64_t steps = 1);
 
   // Checkpoint of the complete state (settings, materials, particles, clumps, walls, neighbour
-  // lists with every contact history, counters), binary_io.hpp format "VPDEMCKP" version 1.
+  // lists with every contact history, counters), binary_io.hpp format "VPDEMCKP" version 2.
   // A run restarted from it continues bitwise identically to the uninterrupted run (same
   // thread count: it is part of the checkpoint). load_checkpoint throws DemError for a
   // missing, foreign, truncated, corrupt or other-version file.
@@ -89,6 +106,9 @@ class Simulation {
   const ParticleStore& particles() const { return particles_; }
   const ClumpStore& clumps() const { return clumps_; }
   const std::vector<MeshBody>& bodies() const { return bodies_; }
+  // The sphere-wall contact groups with each contact's triangle, normal and history, as of the
+  // last force evaluation (particle slots of particles()).
+  const WallContactList& wall_contacts() const { return walls_; }
   // Spheres removed for leaving the domain (clump members included).
   std::int64_t lost_particles() const { return lost_; }
   std::int64_t neighbor_builds() const { return builds_; }
@@ -108,17 +128,33 @@ class Simulation {
                      ContactBatch& ee);
   // Geometry, contact law and scatter of a batch of overlapping pairs.
   void process_pairs(ContactBatch& b, ContactModel model);
+  // The contacts of wall group g (wall_contact_list.hpp) into the batches; scratch: this
+  // thread's max_candidates hits.
   void gather_wall(std::int64_t g, ContactBatch& hm, ContactBatch& ee, Vec3* impulse,
-                   Vec3* angular_impulse);
+                   Vec3* angular_impulse, WallHit* scratch);
   void scatter_walls(ContactBatch& b, ContactModel model, Vec3* impulse, Vec3* angular_impulse);
   // Kick by half a step (with `close_previous`: two halves, the first closing the previous
   // step), drift by a step, zero the forces; returns the largest displacement since the last
-  // neighbour build. Clumps first, so that their members are moved too.
+  // neighbour build. Clumps first, so that their members are moved too. A particle or clump
+  // whose new state would not be finite is left as it was and the step throws
+  // (throw_non_finite).
   double kick_drift(bool close_previous);
-  void kick();
-  // Clump parts of the step (clump_store.hpp).
-  void clump_kick_drift();
-  void clump_kick();
+  // The closing half kick; true when some new state would not be finite (left as it was).
+  bool kick();
+  // Clump parts of the step (clump_store.hpp); true as for kick().
+  bool clump_kick_drift();
+  bool clump_kick();
+  // DemError describing the first clump, else the first free particle, with a non-finite
+  // state or update: which, where, at which step and time, and the likely cause
+  // (simulation_non_finite.cpp).
+  [[noreturn]] void throw_non_finite() const;
+  // Largest overlap of particle slot i with a neighbour or wall, as a fraction of the smaller
+  // radius (0 when none).
+  double largest_overlap_fraction(std::int32_t i) const;
+  // 1 / I about `axis` (any length) of particle slot i: 1 / (2/5 m r^2) for a free sphere;
+  // u^T R I^-1 R^T u (u = axis / |axis|, I the principal moments, R the orientation) for a
+  // clump member, the largest inverse moment when axis is zero.
+  double inverse_inertia(std::int32_t i, const Vec3& axis) const;
   void sum_clump_forces();
   void update_members(std::size_t c);
   void index_clump_members();
@@ -129,6 +165,7 @@ class Simulation {
   std::vector<char> eepa_pair_;                          // [a * n + b]: the pair uses EEPA
   std::vector<ContactBatch> batches_;                    // two per thread: Hertz-Mindlin, EEPA
   std::vector<Vec3> impulse_scratch_, angular_scratch_;  // [thread * bodies + body]
+  std::vector<WallHit> wall_scratch_;                    // [thread * max_candidates]
   int n_materials_ = 0;
   ParticleStore particles_;
   ClumpStore clumps_;
