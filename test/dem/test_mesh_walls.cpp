@@ -51,6 +51,11 @@ double hertz(double e_star, double r_star, double delta) {
   return 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta, 1.5);
 }
 
+// Hertz overlap of a sphere on a wall under load f: delta = (f / ((4/3) E* sqrt(r)))^(2/3).
+double hertz_overlap(double e_star, double r, double f) {
+  return std::pow(f / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+}
+
 // Current slot of the particle with permanent id `id` (slots are re-sorted at rebuilds).
 int slot_of(const ParticleStore& p, std::int64_t id) {
   for (std::size_t k = 0; k < p.size(); ++k)
@@ -59,11 +64,13 @@ int slot_of(const ParticleStore& p, std::int64_t id) {
   return 0;
 }
 
-SimulationSettings zero_gravity(const Vec3& lo, const Vec3& hi, double dt) {
+// Settings for a box [lo, hi] (m), time step dt (s), gravity (m/s^2; none by default).
+SimulationSettings box_settings(const Vec3& lo, const Vec3& hi, double dt,
+                                const Vec3& gravity = Vec3::Zero()) {
   SimulationSettings s;
   s.domain_min = lo;
   s.domain_max = hi;
-  s.gravity = Vec3::Zero();
+  s.gravity = gravity;
   s.time_step = dt;
   s.skin = 1e-3;
   return s;
@@ -81,7 +88,7 @@ TEST(MeshWalls, SharedEdgeForceIsContinuous) {
   const Material mat = make_material("heavy", 1e7, 1e7, 0.3);
   const double e_star = effective_modulus(mat, mat);
   Simulation sim(one_material(mat, make_pair(1.0, 0.0)),
-                 zero_gravity(Vec3(-0.01, -0.01, -0.05), Vec3(0.11, 0.11, 0.05), dt));
+                 box_settings(Vec3(-0.01, -0.01, -0.05), Vec3(0.11, 0.11, 0.05), dt));
   // Triangles (0,0)-(L,0)-(L,L) (below the diagonal y = x) and (0,0)-(L,L)-(0,L) (above).
   const int body =
       sim.add_mesh_body("square", vp::dem::rectangle_mesh(Vec3::Zero(), {L, 0, 0}, {0, L, 0}), 0);
@@ -118,7 +125,7 @@ TEST(MeshWalls, SharedEdgeForceIsContinuous) {
   // Spheres at rest at the same height over the lower triangle, the upper triangle and two
   // points of the shared edge (one being its midpoint) get the same force.
   Simulation sim2(one_material(mat, make_pair(1.0, 0.0)),
-                  zero_gravity(Vec3(-0.01, -0.01, -0.05), Vec3(0.11, 0.11, 0.05), dt));
+                  box_settings(Vec3(-0.01, -0.01, -0.05), Vec3(0.11, 0.11, 0.05), dt));
   const int body2 =
       sim2.add_mesh_body("square", vp::dem::rectangle_mesh(Vec3::Zero(), {L, 0, 0}, {0, L, 0}), 0);
   const std::vector<Vec3> where = {
@@ -155,7 +162,7 @@ TEST(MeshWalls, ConvexRidgeForceIsContinuous) {
   const int n = 41;
   const double spacing = 3 * r, length = (n + 1) * spacing;
   Simulation sim(one_material(mat, make_pair(1.0, 0.0)),
-                 zero_gravity(Vec3(-0.03, -0.01, -0.02), Vec3(0.03, length + 0.01, 0.02), dt));
+                 box_settings(Vec3(-0.03, -0.01, -0.02), Vec3(0.03, length + 0.01, 0.02), dt));
   TriangleMesh roof;
   roof.vertices = {{-a, 0, -s * a},      {0, 0, 0},      {a, 0, -s * a},
                    {-a, length, -s * a}, {0, length, 0}, {a, length, -s * a}};
@@ -223,7 +230,7 @@ TEST(MeshWalls, VertexContactNotCountedTwice) {
     t.set_pair(mb, mb, make_pair(0.5, 0.5));
     t.set_pair(mw, mw, make_pair(0.5, 0.5));
     t.set_pair(mb, mw, make_pair(1.0, 0.5));
-    Simulation sim(t, zero_gravity(Vec3(-0.06, -0.06, -0.02), Vec3(0.06, 0.06, 0.02), dt));
+    Simulation sim(t, box_settings(Vec3(-0.06, -0.06, -0.02), Vec3(0.06, 0.06, 0.02), dt));
     TriangleMesh fan;
     fan.vertices.push_back(Vec3::Zero());
     for (int k = 0; k < n; ++k)
@@ -268,7 +275,7 @@ TEST(MeshWalls, PistonImpulseEqualsMomentumGiven) {
   const double r = 0.003, dt = 2e-5, w = 0.06;
   const Material mat = make_material("grain", 2500, 1e7, 0.3);
   Simulation sim(one_material(mat, make_pair(0.5, 0.5, 0.05)),
-                 zero_gravity(Vec3(-0.05, -0.1, -0.1), Vec3(0.25, 0.1, 0.1), dt));
+                 box_settings(Vec3(-0.05, -0.1, -0.1), Vec3(0.25, 0.1, 0.1), dt));
   // The plate lies at x = 0.01 in the body frame, the body origin at (-0.01, 0.005, 0).
   const Vec3 p0(-0.01, 0.005, 0.0);
   const int piston = sim.add_mesh_body(
@@ -340,14 +347,13 @@ TEST(MeshWalls, PistonImpulseEqualsMomentumGiven) {
 TEST(MeshWalls, MovingWallVelocityEntersContact) {
   const double r = 0.005, dt = 1e-5, mu = 0.5, g = 9.81, V = 0.1;
   const Material mat = make_material("grain", 2500, 1e7, 0.3);
-  SimulationSettings s = zero_gravity(Vec3(-0.15, -0.1, -0.05), Vec3(0.15, 0.1, 0.05), dt);
-  s.gravity = Vec3(0, 0, -g);
+  const SimulationSettings s =
+      box_settings(Vec3(-0.15, -0.1, -0.05), Vec3(0.15, 0.1, 0.05), dt, Vec3(0, 0, -g));
   Simulation sim(one_material(mat, make_pair(0.5, mu)), s);
   const int belt = sim.add_mesh_body(
       "belt", vp::dem::rectangle_mesh(Vec3(-0.1, -0.05, 0), {0.2, 0, 0}, {0, 0.1, 0}), 0);
   const double mass = mat.density * 4.0 / 3.0 * kPi * r * r * r;
-  const double delta_eq =
-      std::pow(mass * g / (4.0 / 3.0 * effective_modulus(mat, mat) * std::sqrt(r)), 2.0 / 3.0);
+  const double delta_eq = hertz_overlap(effective_modulus(mat, mat), r, mass * g);
   const std::int64_t id = sim.add_sphere(Vec3(0, 0, r - delta_eq), r, 0);
   sim.step(1000);  // settle
   {
@@ -395,7 +401,7 @@ TEST(MeshWalls, RotatingBodyPose) {
   const Material mat = make_material("heavy", 1e7, 1e7, 0.3);
   const double e_star = effective_modulus(mat, mat);
   Simulation sim(one_material(mat, make_pair(1.0, 0.3)),
-                 zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt));
+                 box_settings(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt));
   const TriangleMesh plate =
       vp::dem::rectangle_mesh(Vec3(-0.05, -0.05, 0), {0.1, 0, 0}, {0, 0.1, 0});
   const int body = sim.add_mesh_body("plate", plate, 0);
@@ -427,7 +433,7 @@ TEST(MeshWalls, RotatingBodyPose) {
 
   // A body with a twist is advanced by it within the step.
   Simulation sim2(one_material(mat, make_pair(1.0, 0.3)),
-                  zero_gravity(Vec3(-0.02, -0.02, -0.02), Vec3(0.02, 0.02, 0.02), dt));
+                  box_settings(Vec3(-0.02, -0.02, -0.02), Vec3(0.02, 0.02, 0.02), dt));
   const int b2 = sim2.add_mesh_body("plate", plate, 0);
   const Vec3 vel(0.1, -0.2, 0.3), omega(1.0, 2.0, -3.0);
   sim2.set_body_state(b2, pos, q, vel, omega);
@@ -457,11 +463,6 @@ TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b) {
   return m;
 }
 
-// Hertz overlap of a sphere on a wall under load f: delta = (f / ((4/3) E* sqrt(r)))^(2/3).
-double hertz_overlap(double e_star, double r, double f) {
-  return std::pow(f / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
-}
-
 // The contacts of the group of particle slot i, if any.
 const vp::dem::WallContactList::Group* group_of(const Simulation& sim, int i) {
   for (const auto& g : sim.wall_contacts().groups)
@@ -477,8 +478,8 @@ const vp::dem::WallContactList::Group* group_of(const Simulation& sim, int i) {
 TEST(MeshWalls, SphereRestsInVGrooveOnBothFaces) {
   const double r = 0.005, dt = 1e-5, g = 9.81;
   const Material mat = make_material("grain", 2500, 1e7, 0.3);
-  SimulationSettings s = zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt);
-  s.gravity = Vec3(0, 0, -g);
+  const SimulationSettings s =
+      box_settings(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt, Vec3(0, 0, -g));
   Simulation sim(one_material(mat, make_pair(0.3, 0.5)), s);
   const double l = 0.04;  // face length along the slope
   const Vec3 down_left = Vec3(1, 0, 1).normalized() * l, along(0, 0.08, 0);
@@ -524,8 +525,8 @@ TEST(MeshWalls, SphereRestsInVGrooveOnBothFaces) {
 TEST(MeshWalls, SpherePushedIntoInsideCornerFeelsBothFaces) {
   const double r = 0.005, dt = 1e-5, g = 50.0;
   const Material mat = make_material("grain", 2500, 1e7, 0.3);
-  SimulationSettings s = zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt);
-  s.gravity = Vec3(-1, 0, -1).normalized() * g;
+  const SimulationSettings s = box_settings(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt,
+                                            Vec3(-1, 0, -1).normalized() * g);
   Simulation sim(one_material(mat, make_pair(0.3, 0.0)), s);
   const TriangleMesh floor = vp::dem::rectangle_mesh(Vec3(0, -0.04, 0), {0.05, 0, 0}, {0, 0.08, 0});
   const TriangleMesh wall = vp::dem::rectangle_mesh(Vec3(0, -0.04, 0), {0, 0.08, 0}, {0, 0, 0.05});
@@ -570,8 +571,8 @@ TEST(MeshWalls, SpherePushedIntoInsideCornerFeelsBothFaces) {
 TEST(MeshWalls, TangentialHistoryFollowsTheSphereAcrossAnEdge) {
   const double r = 0.005, dt = 1e-5, g = 9.81, tilt = 0.2;
   const Material mat = make_material("grain", 2500, 1e7, 0.3);
-  SimulationSettings s = zero_gravity(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt);
-  s.gravity = Vec3(-tilt, 0, -1).normalized() * g;
+  const SimulationSettings s = box_settings(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), dt,
+                                            Vec3(-tilt, 0, -1).normalized() * g);
   Simulation sim(one_material(mat, make_pair(0.5, 0.5)), s);
   // Square [-0.03, 0.03]^2: triangles (0, 1, 2) and (0, 2, 3); the diagonal is x = y.
   TriangleMesh plate;
@@ -614,8 +615,8 @@ TEST(MeshWalls, TangentialHistoryFollowsTheSphereAcrossAnEdge) {
 TEST(MeshWalls, SpinningDiscDragsARestingSphere) {
   const double r = 0.005, dt = 1e-5, g = 9.81, mu = 0.5, w = 10.0, rho = 0.05;
   const Material mat = make_material("grain", 2500, 1e7, 0.3);
-  SimulationSettings s = zero_gravity(Vec3(-0.2, -0.2, -0.1), Vec3(0.2, 0.2, 0.1), dt);
-  s.gravity = Vec3(0, 0, -g);
+  const SimulationSettings s =
+      box_settings(Vec3(-0.2, -0.2, -0.1), Vec3(0.2, 0.2, 0.1), dt, Vec3(0, 0, -g));
   Simulation sim(one_material(mat, make_pair(0.5, mu)), s);
   const int disc = sim.add_mesh_body(
       "disc", vp::dem::rectangle_mesh(Vec3(-0.1, -0.1, 0), {0.2, 0, 0}, {0, 0.2, 0}), 0);

@@ -160,17 +160,23 @@ TEST(Determinism, SerialFallbackEqualsParallelRun) {
   EXPECT_EQ(std::memcmp(a.omega.data(), b.omega.data(), bytes), 0);
 }
 
-// ---- 7. lost particles ----
+// ---- 7. lost particles and non-finite states ----
+
+// No gravity, domain [0, 0.1]^3, time step dt.
+SimulationSettings free_box(double dt) {
+  SimulationSettings s;
+  s.domain_min = Vec3::Zero();
+  s.domain_max = Vec3(0.1, 0.1, 0.1);
+  s.gravity = Vec3::Zero();
+  s.time_step = dt;
+  return s;
+}
 
 // No gravity, domain [0, 0.1]^3. Four slow bystanders and five spheres shot at 5 m/s out of
 // the domain through different faces. After the run the five are removed and counted, and the
 // bystanders are bitwise where a run without the shot spheres puts them.
 TEST(Simulation, LostParticlesAreRemovedAndCounted) {
-  SimulationSettings s;
-  s.domain_min = Vec3::Zero();
-  s.domain_max = Vec3(0.1, 0.1, 0.1);
-  s.gravity = Vec3::Zero();
-  s.time_step = 1e-5;
+  const SimulationSettings s = free_box(1e-5);
   const double r = 0.002;
   const std::vector<Vec3> calm_x = {
       {0.03, 0.03, 0.03}, {0.07, 0.03, 0.05}, {0.03, 0.07, 0.07}, {0.07, 0.07, 0.02}};
@@ -220,11 +226,7 @@ TEST(Simulation, LostParticlesAreRemovedAndCounted) {
 // and sim time, its material and radius and the time step against its Rayleigh step; nothing
 // is counted as lost.
 TEST(Simulation, NonFiniteVelocityStopsTheRun) {
-  SimulationSettings s;
-  s.domain_min = Vec3::Zero();
-  s.domain_max = Vec3(0.1, 0.1, 0.1);
-  s.gravity = Vec3::Zero();
-  s.time_step = 1e-6;
+  const SimulationSettings s = free_box(1e-6);
   const double r = 0.002;
   for (const bool in_overlap : {false, true}) {
     Simulation sim(one_material(make_material("loam")), s);
