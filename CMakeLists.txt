@@ -65,6 +65,7 @@ add_library(vp_dem
   src/dem/neighbor_list.cpp
   src/dem/particle_factory.cpp
   src/dem/particle_store.cpp
+  src/dem/rayleigh_time_step.cpp
   src/dem/simulation.cpp
   src/dem/soil_bed.cpp
   src/dem/trajectory_csv.cpp
@@ -186,6 +187,7 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_clump_template test/dem/test_clump_template.cpp vp_dem)
   vp_gtest(test_particle_factory test/dem/test_particle_factory.cpp vp_dem)
   vp_gtest(test_soil_bed test/dem/test_soil_bed.cpp vp_dem)
+  vp_gtest(test_run_reports test/dem/test_run_reports.cpp vp_dem)
   vp_gtest(test_seed_templates test/sowing/test_seed_templates.cpp vp_sowing)
   vp_gtest(test_seed_drop test/sowing/test_seed_drop.cpp vp_sowing)
   vp_gtest(test_multibody test/mbd/test_multibody.cpp vp_mbd)

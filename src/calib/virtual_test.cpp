@@ -46,14 +46,11 @@ VirtualTestSoil load_virtual_test_soil(const ConfigNode& root) {
   s.threads = int(root.get_int("threads", 1, 256));
   s.seed = std::uint64_t(root.get_int("seed", 0, 2147483647));
   const dem::Material& m = s.materials.material(s.soil);
-  const double limit = 0.3 * dem::rayleigh_time_step(s.radius * (1.0 - s.radius_spread), m.density,
-                                                     m.shear_modulus, m.poisson_ratio);
-  if (s.time_step > limit) {
-    std::ostringstream msg;
-    msg << "time step " << s.time_step << " s exceeds 0.3 of the Rayleigh time step of the "
-        << "smallest " << m.name << " sphere; allowed (0, " << limit << "] s";
-    throw root.error("time_step", msg.str());
-  }
+  const double r_min = s.radius * (1.0 - s.radius_spread), fraction = 0.3;
+  const double t_r = dem::rayleigh_time_step(r_min, m.density, m.shear_modulus, m.poisson_ratio);
+  if (s.time_step > fraction * t_r)
+    throw root.error("time_step",
+                     dem::rayleigh_limit_exceeded(s.time_step, fraction, t_r, m.name, r_min));
   return s;
 }
 

@@ -203,12 +203,13 @@ double Simulation::rayleigh_time_step() const {
 
 void Simulation::check_time_step() const {
   if (settings_.allow_large_time_step) return;
-  const double tr = rayleigh_time_step();
-  require(settings_.time_step <= settings_.max_rayleigh_fraction * tr,
-          "time step " + num(settings_.time_step) + " s exceeds " +
-              num(settings_.max_rayleigh_fraction) + " of the Rayleigh time step " + num(tr) +
-              " s of the smallest particle; allowed (0, " +
-              num(settings_.max_rayleigh_fraction * tr) + "] s (or set allow_large_time_step)");
+  const RayleighLimit limit = rayleigh_limit(particles_.radius, particles_.material, materials_);
+  if (settings_.time_step <= settings_.max_rayleigh_fraction * limit.time_step) return;
+  throw DemError(rayleigh_limit_exceeded(settings_.time_step, settings_.max_rayleigh_fraction,
+                                         limit.time_step,
+                                         materials_.material(particles_.material[limit.index]).name,
+                                         particles_.radius[limit.index]) +
+                 " (or set allow_large_time_step)");
 }
 
 void Simulation::begin_wrench_window() {

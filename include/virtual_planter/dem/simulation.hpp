@@ -9,8 +9,9 @@
 // counted. OpenMP over `threads` threads; the result is bitwise the same for the same inputs
 // and thread count (fixed partition, fixed summation order, no atomics).
 //
-// Time step: refused (DemError) above max_rayleigh_fraction of the smallest particle's Rayleigh
-// time step (rayleigh_time_step.hpp) unless allow_large_time_step is set.
+// Time step: refused (DemError) above max_rayleigh_fraction of the smallest Rayleigh time step
+// of the particles (rayleigh_time_step.hpp; the message names the material and radius of the
+// sphere that has it) unless allow_large_time_step is set.
 #pragma once
 
 #include <Eigen/Geometry>
