@@ -58,6 +58,7 @@ add_library(vp_dem
   src/dem/closest_point_triangle.cpp
   src/dem/contact_law.cpp
   src/dem/eepa_normal_force.cpp
+  src/dem/lost_particles.cpp
   src/dem/material.cpp
   src/dem/material_config.cpp
   src/dem/material_io.cpp

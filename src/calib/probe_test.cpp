@@ -130,6 +130,7 @@ ProbeTestResult run_probe_test(const VirtualTestSoil& soil, const ProbeTestParam
   }
   r.peak_adhesion = -min_force;
   r.adhesion_pressure = r.peak_adhesion / (M_PI * radius * radius);
+  r.lost_particles = sim.lost_particles();
   return r;
 }
 

@@ -169,6 +169,7 @@ ReposeTestResult run_repose_test(const VirtualTestSoil& soil, const ReposeTestPa
   }
   r.on_plate = std::int64_t(x.size());
   r.heap = fit_heap(x, rad, Vec3::Zero(), bin, p.band_low, p.band_high);
+  r.lost_particles = sim.lost_particles();
   return r;
 }
 

@@ -123,6 +123,7 @@ SlipTestResult run_slip_test(const VirtualTestSoil& soil, const SlipTestParams& 
       break;
     }
   }
+  r.lost_particles = sim.lost_particles();
   return r;
 }
 

@@ -97,6 +97,7 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
   dem::BedParameters bed = c.dem.bed;
   bed.material = soil_;
   const dem::SoilBed soil = dem::cached_bed(c.dem.cache_dir, materials, bed, progress);
+  bed_lost_particles_ = soil.lost_particles;
   dem::add_bed(sim_, soil, soil_);
   dem::add_bin_walls(sim_, {0.0, -0.5 * bed.width, -bed.depth},
                      {bed.length, 0.5 * bed.width, c.dem.wall_height}, soil_);

@@ -16,7 +16,7 @@ namespace vp::dem {
 namespace {
 
 constexpr char kMagic[9] = "VPDEMBED";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 // Part of the cache key: bumped whenever the contact law changes what a settled bed looks like,
 // so that beds made by an older engine are made again rather than reused. 2: the EEPA friction
 // load bounded by the largest pull, the rolling torque capped (contact_law.hpp).
@@ -143,6 +143,7 @@ SoilBed generate_bed(const MaterialTable& materials, const BedParameters& p,
   const double bulk = p.length * p.width * p.depth;
   bed.bulk_density = mass / bulk;
   bed.porosity = 1.0 - volume / bulk;
+  bed.lost_particles = sim.lost_particles() + bin.lost_particles();
   return bed;
 }
 
@@ -154,6 +155,7 @@ void save_bed(const std::string& path, const SoilBed& bed) {
   w.put_vector(bed.radius);
   w.put(bed.bulk_density);
   w.put(bed.porosity);
+  w.put(bed.lost_particles);
   w.save(path, kMagic, kVersion);
 }
 
@@ -177,6 +179,7 @@ SoilBed load_bed(const std::string& path) {
   bed.radius = r.get_vector<double>();
   bed.bulk_density = r.get<double>();
   bed.porosity = r.get<double>();
+  bed.lost_particles = r.get<std::int64_t>();
   r.finish();
   if (bed.position.size() != bed.radius.size()) r.fail("position and radius counts differ");
   return bed;

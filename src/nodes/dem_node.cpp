@@ -3,15 +3,19 @@
 // files the URDF names) as the case in parameters says (node_params.hpp); for each step k waits
 // for coupling/body_states, moves the walls, integrates and publishes coupling/body_wrenches of
 // step k; publishes dem/seed_states and a decimated dem/soil_cloud (PointCloud2) at the case's
-// rates of sim time; progress on the console (sim time, percent, real-time factor,
-// particle-steps/s, ETA). Exit 0 after the last step, 1 with a message naming the topic or
-// parameter on any error (a wrong step, a missing body, a peer that is gone or silent).
+// rates of sim time; on the console progress (sim time, percent, real-time factor,
+// particle-steps/s, ETA) and at the end the lost particles of the bed making and of the run
+// (lost_particles.hpp; ROS_WARN when not zero). Exit 0 after the last step, 1 with a message
+// naming the topic or parameter on any error (a wrong step, a missing body, a peer that is gone
+// or silent).
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 
 #include <cmath>
+#include <utility>
 
 #include "virtual_planter/coupling/coupled_run.hpp"
+#include "virtual_planter/dem/lost_particles.hpp"
 #include "virtual_planter/ros/conversions.hpp"
 #include "virtual_planter/ros/inbox.hpp"
 #include "virtual_planter/ros/node_params.hpp"
@@ -64,6 +68,15 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   ROS_INFO("dem_node: done, %lld steps, %.3f s integrating of %.3f s",
            static_cast<long long>(steps), integrating, (ros::WallTime::now() - start).toSec());
+  for (const auto& [what, lost] :
+       {std::make_pair("bed making", dem.bed_lost_particles()),
+        std::make_pair("coupled run", dem.simulation().lost_particles())}) {
+    const std::string line = vp::dem::lost_particles_line(what, lost);
+    if (lost > 0)
+      ROS_WARN("dem_node: %s", line.c_str());
+    else
+      ROS_INFO("dem_node: %s", line.c_str());
+  }
   return 0;
 }
 

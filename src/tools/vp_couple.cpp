@@ -1,6 +1,7 @@
 // vp_couple CASE.yaml [--output DIR] [--package-root DIR]
 // Runs a coupled DEM-MBD case in one process (coupled_run.hpp), the same problem the ROS nodes
-// run over topics: progress on the console, DIR/coupling.csv (every body's state and wrench per
+// run over topics: progress on the console, the lost particles of the bed making and of the
+// run at the end (lost_particles.hpp), DIR/coupling.csv (every body's state and wrench per
 // step) and DIR/inputs/. Exit 1 with the error for bad input.
 #include <chrono>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "virtual_planter/coupling/coupled_run.hpp"
+#include "virtual_planter/dem/lost_particles.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,7 +71,10 @@ int main(int argc, char** argv) {
     });
     std::cout << "coupled run: " << mbd.step_count() << " steps, "
               << dem.simulation().particles().size() << " spheres, coupling loop "
-              << elapsed() - t_start << " s; wrote " << output << "/coupling.csv and inputs/\n";
+              << elapsed() - t_start << " s; wrote " << output << "/coupling.csv and inputs/\n"
+              << vp::dem::lost_particles_line("bed making", dem.bed_lost_particles()) << "\n"
+              << vp::dem::lost_particles_line("coupled run", dem.simulation().lost_particles())
+              << "\n";
   } catch (const std::exception& e) {
     std::cerr << "vp_couple: " << e.what() << "\n";
     return 1;

@@ -2,12 +2,14 @@
 // Makes (or loads from the cache) the settled soil bed of a scenario's soil bin, then writes it
 // for ParaView (DIR/bed.vtp) with a copy of the inputs (DIR/inputs/). The bed is generated once
 // per parameter set (soil_bed.hpp) and loaded afterwards. Progress (sim time, elapsed) on the
-// console; exit 1 with the error for bad input.
+// console, then the bed's size, density and porosity and the spheres lost while it was made
+// (lost_particles.hpp, a WARNING when not zero); exit 1 with the error for bad input.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "virtual_planter/dem/lost_particles.hpp"
 #include "virtual_planter/dem/material_config.hpp"
 #include "virtual_planter/dem/soil_bed.hpp"
 #include "virtual_planter/dem/vtk_writer.hpp"
@@ -64,8 +66,9 @@ int main(int argc, char** argv) {
         });
     const double secs = elapsed();
     std::cout << "bed: " << bed.position.size() << " spheres, " << p.length << " x " << p.width
-              << " x " << p.depth << " m, bulk density " << bed.bulk_density
-              << " kg/m^3, porosity " << bed.porosity << ", ready in " << secs << " s\n";
+              << " x " << p.depth << " m, bulk density " << bed.bulk_density << " kg/m^3, porosity "
+              << bed.porosity << ", ready in " << secs << " s\n"
+              << vp::dem::lost_particles_line("bed making", bed.lost_particles) << "\n";
 
     fs::create_directories(fs::path(output) / "inputs");
     fs::copy_file(scenario_path, fs::path(output) / "inputs" / fs::path(scenario_path).filename(),
@@ -77,8 +80,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < bed.position.size(); ++i) {
       const double r = bed.radius[i];
       store.push_back(bed.position[i], vp::dem::Vec3::Zero(), vp::dem::Vec3::Zero(), r,
-                      bed.material.density * 4.0 / 3.0 * M_PI * r * r * r, soil,
-                      std::int64_t(i));
+                      bed.material.density * 4.0 / 3.0 * M_PI * r * r * r, soil, std::int64_t(i));
     }
     const std::string vtp = (fs::path(output) / "bed.vtp").string();
     vp::dem::write_particles_vtp(vtp, store, 0.0, vp::dem::VtkEncoding::kAppendedRaw);

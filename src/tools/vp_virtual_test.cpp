@@ -4,11 +4,13 @@
 // repose_test.hpp, probe_test.hpp); config/calib/*_test.yaml are the reference files. --set
 // overrides a contact parameter after loading (pair_overrides.hpp), e.g.
 // --set soil_steel.static_friction=0.6; it may be repeated. Progress (sim time, percent, ETA)
-// goes to stderr. Writes, in DIR (default ./virtual_test_<test>):
+// and, after each run, the lost particles (lost_particles.hpp: a WARNING when not zero in the
+// probe test; the slip and repose tests drop the spheres that leave their plate by design) go
+// to stderr. Writes, in DIR (default ./virtual_test_<test>):
 //   curve.csv   slip: time, angle_deg, particles_on_plate; repose: rho, z_top, in_fit (the heap
 //               outline); probe: time, displacement, depth, force, direction
-//   result.json the test's results, the soil-steel and soil-soil parameters used, the overrides,
-//               the wall time
+//   result.json the test's results, lost_particles (spheres that left the domain), the
+//               soil-steel and soil-soil parameters used, the overrides, the wall time
 //   inputs/     copies of CONFIG.yaml and of its material file, and overrides.txt (the --set
 //               values, one a line)
 // Design mode: with --design DESIGN.csv (vp_doe design) and one --factor COLUMN=PAIR.FIELD:LOW:HIGH
@@ -42,6 +44,7 @@
 #include "virtual_planter/calib/probe_test.hpp"
 #include "virtual_planter/calib/repose_test.hpp"
 #include "virtual_planter/calib/slip_test.hpp"
+#include "virtual_planter/dem/lost_particles.hpp"
 
 namespace {
 
@@ -218,6 +221,8 @@ void copy_inputs(const Arguments& a, const VirtualTestSoil& soil, const fs::path
 struct Outcome {
   Curve curve;
   double response = 0.0;  // the design response (see the header)
+  std::int64_t lost_particles = 0;
+  std::string lost_expected;  // why the test removes spheres, "" where it should not
 };
 
 // Runs the test; fills result with its values and returns its curve and response.
@@ -235,7 +240,8 @@ Outcome run(const Arguments& a, const vp::config::ConfigNode& root, const Virtua
     result.number("poured", double(r.poured));
     result.number("settled_on_plate", double(r.settled_on_plate));
     result.number("tilt_start_time_s", r.tilt_start_time);
-    return {std::move(r.curve), r.reached ? r.slip_angle_deg : r.end_angle_deg};
+    return {std::move(r.curve), r.reached ? r.slip_angle_deg : r.end_angle_deg, r.lost_particles,
+            "spheres that slide off the plate fall out of the domain"};
   }
   if (a.test == "repose") {
     const ReposeTestParams params = load_repose_test_params(section);
@@ -254,7 +260,8 @@ Outcome run(const Arguments& a, const vp::config::ConfigNode& root, const Virtua
     result.number("mass_on_plate_kg", r.mass_on_plate);
     result.number("column_height_m", r.column_height);
     result.number("lift_end_time_s", r.lift_end_time);
-    return {std::move(r.heap.outline), r.heap.angle_deg};
+    return {std::move(r.heap.outline), r.heap.angle_deg, r.lost_particles,
+            "spheres that roll off the plate fall out of the domain"};
   }
   const ProbeTestParams params = load_probe_test_params(section);
   root.check_all_used();
@@ -268,7 +275,7 @@ Outcome run(const Arguments& a, const vp::config::ConfigNode& root, const Virtua
   result.number("sample_height_m", r.sample_height);
   result.number("start_height_m", r.start_height);
   result.number("travel_m", r.travel);
-  return {std::move(r.curve), r.peak_adhesion};
+  return {std::move(r.curve), r.peak_adhesion, r.lost_particles, ""};
 }
 
 const char* response_name(const std::string& test) {
@@ -286,6 +293,7 @@ double run_into(const Arguments& a, const vp::config::ConfigNode& root, const Vi
   result.text("config", a.config);
   result.text("materials", soil.materials_file);
   const Outcome outcome = run(a, root, soil, printer, result);
+  result.number("lost_particles", double(outcome.lost_particles));
   result.object("soil_steel", pair_parameters(soil, "soil_steel"));
   result.object("soil_soil", pair_parameters(soil, "soil_soil"));
   JsonObject set;
@@ -296,6 +304,10 @@ double run_into(const Arguments& a, const vp::config::ConfigNode& root, const Vi
   write_curve_csv((dir / "curve.csv").string(), outcome.curve);
   write_text(dir / "result.json", result.str() + "\n");
   std::cout << result.str() << std::endl;
+  std::cerr << "vp_virtual_test: "
+            << vp::dem::lost_particles_line(a.test + " test", outcome.lost_particles,
+                                            outcome.lost_expected)
+            << std::endl;
   return outcome.response;
 }
 

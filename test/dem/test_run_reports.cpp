@@ -1,11 +1,14 @@
 // What the DEM tells its users about a run: a refused time step names the material and the
-// sphere radius that limit it (rayleigh_time_step.hpp).
+// sphere radius that limit it (rayleigh_time_step.hpp), and the lost-particle line reports the
+// spheres that left the domain (lost_particles.hpp), as a warning unless the set-up removes
+// spheres on purpose.
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <string>
 
 #include "virtual_planter/dem/dem_error.hpp"
+#include "virtual_planter/dem/lost_particles.hpp"
 #include "virtual_planter/dem/material_config.hpp"
 #include "virtual_planter/dem/rayleigh_time_step.hpp"
 #include "virtual_planter/dem/simulation.hpp"
@@ -59,4 +62,29 @@ TEST(RunReports, RefusedTimeStepNamesTheLimitingMaterialAndRadius) {
                   num(0.3 * t_maize) + "] s (or set allow_large_time_step)");
   }
   EXPECT_EQ(sim.time(), 0.0);
+}
+
+// One sphere shot out of the domain and one at rest: the first is lost and the run goes on;
+// the line warns with the count. The same count is not a warning where it is expected.
+TEST(RunReports, LostParticlesAreCountedAndReported) {
+  const vp::dem::MaterialTable materials = repository_materials();
+  SimulationSettings settings;
+  settings.time_step = 1e-5;
+  settings.gravity = Vec3::Zero();
+  settings.domain_max = Vec3(0.1, 0.1, 0.1);
+  Simulation sim(materials, settings);
+  const int soil = materials.index("soil");
+  sim.add_sphere({0.05, 0.05, 0.05}, 4e-3, soil);
+  EXPECT_EQ(vp::dem::lost_particles_line("bed making", sim.lost_particles()),
+            "bed making: lost particles: 0 (none left the domain)");
+  sim.add_sphere({0.09, 0.02, 0.02}, 4e-3, soil, Vec3(100.0, 0.0, 0.0));  // 1 mm a step
+  sim.step(100);
+  EXPECT_EQ(sim.lost_particles(), 1);
+  EXPECT_EQ(sim.particles().size(), 1u);
+  EXPECT_EQ(vp::dem::lost_particles_line("coupled run", sim.lost_particles()),
+            "WARNING: coupled run: lost particles: 1 (spheres that left the domain and were "
+            "removed)");
+  EXPECT_EQ(vp::dem::lost_particles_line("slip test", sim.lost_particles(), "off the plate"),
+            "slip test: lost particles: 1 (spheres that left the domain and were removed); "
+            "expected: off the plate");
 }

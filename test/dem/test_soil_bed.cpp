@@ -1,7 +1,8 @@
 // Soil beds (soil_bed.hpp): a narrow test bin settles in test time to a bulk density and
-// porosity in the band of random sphere packings; every sphere lies in the bin below the
-// surface; a saved bed loads back identical; the cache generates once and then loads; a bin
-// smaller than its particles and a bed file of another version are refused.
+// porosity in the band of random sphere packings with no sphere lost; every sphere lies in the
+// bin below the surface; a saved bed (its lost count included) loads back identical; the cache
+// generates once and then loads; a bin smaller than its particles and a bed file of another
+// version are refused.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -60,6 +61,7 @@ TEST(SoilBed, NarrowBinSettlesToARandomPacking) {
       vp::dem::generate_bed(soil(), p, [&](const std::string& s) { progress.push_back(s); });
   ASSERT_GT(bed.position.size(), 300u);
   EXPECT_FALSE(progress.empty());
+  EXPECT_EQ(bed.lost_particles, 0);  // a sound bed: no sphere left the bin while it settled
   double solid = 0.0;
   for (std::size_t i = 0; i < bed.position.size(); ++i) {
     const Vec3& x = bed.position[i];
@@ -101,10 +103,13 @@ TEST(SoilBed, SaveLoadAndCache) {
   EXPECT_NE(vp::dem::bed_cache_key(soil(), p), vp::dem::bed_cache_key(soil(), narrow_bin()));
 
   const std::string path = dir + "/copy.vpbed";
-  vp::dem::save_bed(path, a);
+  SoilBed lossy = a;
+  lossy.lost_particles = 3;  // the lost count travels with the bed
+  vp::dem::save_bed(path, lossy);
   const SoilBed c = vp::dem::load_bed(path);
   EXPECT_EQ(a.position, c.position);
   EXPECT_EQ(a.bulk_density, c.bulk_density);
+  EXPECT_EQ(c.lost_particles, 3);
   // Another version of the format is refused.
   std::stringstream bytes;
   bytes << std::ifstream(path, std::ios::binary).rdbuf();
@@ -116,7 +121,7 @@ TEST(SoilBed, SaveLoadAndCache) {
     ADD_FAILURE() << "accepted a bed file of another version";
   } catch (const vp::dem::DemError& e) {
     EXPECT_EQ(std::string(e.what()),
-              path + ": bed file format version 7, this program reads version 1");
+              path + ": bed file format version 7, this program reads version 2");
   }
   std::filesystem::remove_all(dir);
 }

@@ -60,6 +60,7 @@ struct ProbeTestResult {
   double peak_adhesion = 0.0;          // N, >= 0
   double adhesion_pressure = 0.0;      // Pa
   double adhesion_displacement = 0.0;  // m, where peak_adhesion was reached
+  std::int64_t lost_particles = 0;     // spheres that left the domain (0 in a sound run)
   Curve curve;                         // time, displacement, depth, force, direction
 };
 

@@ -64,11 +64,12 @@ struct HeapFit {
 struct ReposeTestResult {
   HeapFit heap;
   std::int64_t poured = 0;
-  double poured_mass = 0.0;    // kg
-  std::int64_t on_plate = 0;   // spheres in the heap at the end
-  double mass_on_plate = 0.0;  // kg
-  double column_height = 0.0;  // m, highest sphere top in the cylinder before the lift
-  double lift_end_time = 0.0;  // s, sim time when the cylinder was clear
+  double poured_mass = 0.0;         // kg
+  std::int64_t on_plate = 0;        // spheres in the heap at the end
+  double mass_on_plate = 0.0;       // kg
+  double column_height = 0.0;       // m, highest sphere top in the cylinder before the lift
+  double lift_end_time = 0.0;       // s, sim time when the cylinder was clear
+  std::int64_t lost_particles = 0;  // spheres that left the domain (off the plate)
 };
 
 // Outline and fitted angle of the spheres (centres x, radii r) about the vertical axis through

@@ -54,6 +54,7 @@ struct SlipTestResult {
   std::int64_t poured = 0;            // spheres poured
   std::int64_t settled_on_plate = 0;  // N0
   double tilt_start_time = 0.0;       // s, sim time when the tilt began
+  std::int64_t lost_particles = 0;    // spheres that left the domain (slid off the plate)
   Curve curve;  // time (s since the tilt began), angle_deg, particles_on_plate
 };
 

@@ -56,6 +56,8 @@ class DemSide {
   std::vector<Eigen::Vector3f> soil_cloud(int stride) const;
 
   const dem::Simulation& simulation() const { return sim_; }
+  // Spheres lost while the bed was made (soil_bed.hpp; stored with a cached bed).
+  std::int64_t bed_lost_particles() const { return bed_lost_particles_; }
   std::int64_t particle_steps() const { return particle_steps_; }
   std::int64_t next_step() const { return next_step_; }
 
@@ -72,6 +74,7 @@ class DemSide {
   dem::MaterialTable materials_;
   dem::Simulation sim_;
   int soil_ = 0;
+  std::int64_t bed_lost_particles_ = 0;
   std::vector<std::string> names_;
   std::vector<int> bodies_;
   std::vector<sowing::SeedTemplate> templates_;

@@ -6,11 +6,14 @@
 // high, settled under gravity for settle_time between a floor and four walls, cut at z = 0,
 // tiled along x to the bin's length, and the whole bin relaxed for relax_time so the seams
 // between tiles settle. Reported: bulk density = particle mass / (length width depth) and
-// porosity = 1 - particle volume / (length width depth) (kg/m^3, 1).
+// porosity = 1 - particle volume / (length width depth) (kg/m^3, 1), and the spheres lost while
+// settling and relaxing (they left the bin's domain, Simulation::lost_particles(); 0 for a
+// sound bed; the spheres above z = 0 that the cut removes are not counted).
 //
-// Files: binary_io.hpp format "VPDEMBED" version 1 with the parameters, the material and every
-// sphere; cached_bed() names the file by a hash of everything that shapes the bed, so a bed is
-// generated once per parameter set and loaded afterwards.
+// Files: binary_io.hpp format "VPDEMBED" version 2 with the parameters, the material, every
+// sphere and the lost count (version 1 had no lost count); cached_bed() names the file by a hash of
+// everything that shapes the bed, so a bed is generated once per parameter set and loaded
+// afterwards.
 #pragma once
 
 #include <cstdint>
@@ -40,10 +43,11 @@ struct BedParameters {
 struct SoilBed {
   BedParameters params;
   Material material;
-  std::vector<Vec3> position;  // m
-  std::vector<double> radius;  // m
-  double bulk_density = 0.0;   // kg/m^3
-  double porosity = 0.0;       // 1
+  std::vector<Vec3> position;       // m
+  std::vector<double> radius;       // m
+  double bulk_density = 0.0;        // kg/m^3
+  double porosity = 0.0;            // 1
+  std::int64_t lost_particles = 0;  // spheres that left the domain while the bed was made
 };
 
 using Progress = std::function<void(const std::string&)>;
