@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
+#include <sstream>
+#include <stdexcept>
 
 namespace vp::coupling {
 
@@ -110,6 +113,13 @@ CoupledCase load_case(const ConfigNode& root, const std::string& package_root,
   c.duration = root.get_quantity("duration", Dimension::kTime, Range::left_open(0.0, 1000.0));
   c.mbd = load_mbd(root.child("mbd"));
   c.dem = load_dem(root.child("dem"), package_root, base_dir);
+  c.dem.requested_time_step = c.dem.time_step;
+  try {
+    c.dem.steps_per_mbd_step = dem_steps_per_mbd_step(c.mbd.settings.time_step, c.dem.time_step);
+  } catch (const std::invalid_argument& e) {
+    throw root.error("dem.time_step", e.what());
+  }
+  c.dem.time_step = c.mbd.settings.time_step / c.dem.steps_per_mbd_step;
   const std::set<std::string> contact(c.mbd.contact_bodies.begin(), c.mbd.contact_bodies.end());
   std::set<std::string> meshed;
   for (const DemBody& b : c.dem.bodies) meshed.insert(b.link);
@@ -132,6 +142,26 @@ CoupledCase load_case_file(const std::string& path, const std::string& package_r
 
 std::int64_t step_count(const CoupledCase& c) {
   return std::max<std::int64_t>(1, std::llround(c.duration / c.mbd.settings.time_step));
+}
+
+int dem_steps_per_mbd_step(double mbd_time_step, double requested_dem_time_step) {
+  constexpr double kMaxSteps = 1e9;
+  const double ratio = mbd_time_step / requested_dem_time_step;
+  if (!(mbd_time_step > 0.0 && requested_dem_time_step > 0.0 && ratio <= kMaxSteps)) {
+    std::ostringstream msg;
+    msg << "MBD step " << mbd_time_step << " s and DEM step " << requested_dem_time_step
+        << " s must be positive with at most " << kMaxSteps << " DEM steps in an MBD step";
+    throw std::invalid_argument(msg.str());
+  }
+  return std::max(1, int(std::ceil(ratio * (1.0 - 1e-9))));
+}
+
+std::string time_step_line(const CoupledCase& c) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "DEM time step %.5g s = MBD step %.5g s / %d (requested %.5g s)",
+                c.dem.time_step, c.mbd.settings.time_step, c.dem.steps_per_mbd_step,
+                c.dem.requested_time_step);
+  return buf;
 }
 
 }  // namespace vp::coupling

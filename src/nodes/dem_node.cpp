@@ -3,11 +3,11 @@
 // files the URDF names) as the case in parameters says (node_params.hpp); for each step k waits
 // for coupling/body_states, moves the walls, integrates and publishes coupling/body_wrenches of
 // step k; publishes dem/seed_states and a decimated dem/soil_cloud (PointCloud2) at the case's
-// rates of sim time; on the console progress (sim time, percent, real-time factor,
-// particle-steps/s, ETA) and at the end the lost particles of the bed making and of the run
-// (lost_particles.hpp; ROS_WARN when not zero). Exit 0 after the last step, 1 with a message
-// naming the topic or parameter on any error (a wrong step, a missing body, a peer that is gone
-// or silent).
+// rates of sim time; on the console the DEM time step at start (coupled_case.hpp), progress
+// (sim time, percent, real-time factor, particle-steps/s, ETA) and at the end the lost particles
+// of the bed making and of the run (lost_particles.hpp; ROS_WARN when not zero). Exit 0 after the
+// last step, 1 with a message naming the topic or parameter on any error (a wrong step, a missing
+// body, a peer that is gone or silent).
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 
@@ -30,6 +30,7 @@ bool due(double t0, double t1, double rate) {
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const vp::ros_io::NodeParams p = vp::ros_io::load_node_params(nh, pnh);
   const vp::coupling::CoupledCase& c = p.coupled;
+  ROS_INFO("dem_node: %s", vp::coupling::time_step_line(c).c_str());
   ros::Publisher wrench_pub =
       nh.advertise<virtual_planter::BodyWrenches>("coupling/body_wrenches", 10, /*latch=*/true);
   ros::Publisher seeds_pub = nh.advertise<virtual_planter::SeedStates>("dem/seed_states", 10);

@@ -1,8 +1,9 @@
 // vp_couple CASE.yaml [--output DIR] [--package-root DIR]
 // Runs a coupled DEM-MBD case in one process (coupled_run.hpp), the same problem the ROS nodes
-// run over topics: progress on the console, the lost particles of the bed making and of the
-// run at the end (lost_particles.hpp), DIR/coupling.csv (every body's state and wrench per
-// step) and DIR/inputs/. Exit 1 with the error for bad input.
+// run over topics: the DEM time step at start (coupled_case.hpp), progress on the console, the
+// lost particles of the bed making and of the run at the end (lost_particles.hpp),
+// DIR/coupling.csv (every body's state and wrench per step) and DIR/inputs/. Exit 1 with the
+// error for bad input.
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
     const vp::coupling::CoupledCase c = vp::coupling::load_case_file(case_path, root);
+    std::cout << vp::coupling::time_step_line(c) << "\n";
     const std::string urdf = read_text(c.urdf_file);
     vp::coupling::save_inputs(output, read_text(case_path), urdf, c);
     vp::coupling::MbdSide mbd(c, urdf, c.urdf_file, root);

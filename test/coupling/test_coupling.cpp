@@ -1,11 +1,12 @@
 // The coupling layer without ROS: the case file, body matching, the lock-step checks of both
-// sides, the DEM clock that follows the MBD clock, URDF collision geometry as DEM walls, and
-// seed releases.
+// sides, the DEM step that divides the MBD step, URDF collision geometry as DEM walls, and seed
+// releases.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "virtual_planter/config/config_error.hpp"
 #include "virtual_planter/coupling/body_match.hpp"
@@ -59,7 +60,9 @@ TEST(CoupledCase, LoadsThePlateCase) {
   EXPECT_DOUBLE_EQ(c.duration, 0.4);
   EXPECT_DOUBLE_EQ(c.mbd.settings.time_step, 4e-4);
   EXPECT_EQ(vp::coupling::step_count(c), 1000);
-  EXPECT_DOUBLE_EQ(c.dem.time_step, 4e-5);
+  EXPECT_DOUBLE_EQ(c.dem.time_step, 4e-5);  // 4e-4 / 4e-5 is whole: unchanged
+  EXPECT_EQ(c.dem.steps_per_mbd_step, 10);
+  EXPECT_EQ(c.dem.requested_time_step, 4e-5);
   EXPECT_DOUBLE_EQ(c.dem.bed.size.mean_radius, 2.5e-3);
   EXPECT_EQ(c.dem.bed_material, "beads");
   ASSERT_EQ(c.dem.bodies.size(), 1u);
@@ -177,18 +180,47 @@ TEST_F(Sides, DemSideRefusesAWrongStepTimeOrBody) {
   EXPECT_EQ(dem_->next_step(), 0);
 }
 
-TEST_F(Sides, DemClockFollowsTheMbdClockWithWholeSteps) {
-  // h_mbd / h_dem = 3e-4 / 4e-5 = 7.5: the DEM takes 7 or 8 steps and never drifts.
-  make(replaced(plate_yaml(), "time_step: 4e-4 s", "time_step: 3e-4 s"));
-  const double dt = 4e-5;
-  for (int k = 0; k < 40; ++k) {
+// N = ceil(h / dt_requested) with a relative tolerance of 1e-9: whole ratios stay as they are
+// even where the division rounds up by an ulp (5e-4 / 5e-5 = 10.000000000000002).
+TEST(CoupledCase, DemStepsPerMbdStepRoundUpOnlyRealFractions) {
+  using vp::coupling::dem_steps_per_mbd_step;
+  EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 9e-6), 34);  // 33.3: the reference study's pair
+  EXPECT_EQ(dem_steps_per_mbd_step(5e-4, 5e-5), 10);
+  EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 1e-4), 3);
+  EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 4e-5), 8);       // 7.5
+  EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 2.999e-5), 11);  // 10.003: a real fraction
+  EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 5e-4), 1);       // above h: one DEM step of h
+  EXPECT_THROW(dem_steps_per_mbd_step(3e-4, 0.0), std::invalid_argument);
+  EXPECT_NE(error_of([&] {
+              case_from(replaced(plate_yaml(), "time_step: 4e-5 s", "time_step: 1e-15 s"));
+            }).find("dem.time_step"),
+            std::string::npos);
+}
+
+// The reference study's steps, h = 3e-4 s and dt = 9e-6 s (33.3 DEM steps per MBD step), give
+// dt = 3e-4 / 34, and every MBD step is exactly 34 DEM steps: the DEM clock meets the MBD clock
+// at every step's end instead of alternating 33/33/34-step windows.
+TEST_F(Sides, DemStepDividesTheMbdStepExactly) {
+  make(replaced(replaced(plate_yaml(), "time_step: 4e-4 s", "time_step: 3e-4 s"),
+                "time_step: 4e-5 s", "time_step: 9e-6 s"));
+  EXPECT_EQ(c_.dem.steps_per_mbd_step, 34);
+  EXPECT_EQ(c_.dem.time_step, 3e-4 / 34);
+  EXPECT_EQ(c_.dem.requested_time_step, 9e-6);
+  EXPECT_EQ(dem_->simulation().time_step(), 3e-4 / 34);
+  EXPECT_EQ(vp::coupling::time_step_line(c_),
+            "DEM time step 8.8235e-06 s = MBD step 0.0003 s / 34 (requested 9e-06 s)");
+  const double dt = 3e-4 / 34;
+  for (int k = 0; k < 30; ++k) {
+    const double t0 = dem_->simulation().time();
+    const std::int64_t p0 = dem_->particle_steps();
+    const auto spheres = std::int64_t(dem_->simulation().particles().size());
     const vp::coupling::StepStates s = mbd_->states();
-    const vp::coupling::StepWrenches w = dem_->advance(s);
-    mbd_->apply(w);
-    EXPECT_LE(std::abs(dem_->simulation().time() - mbd_->multibody().time()), 0.5 * dt + 1e-12)
-        << "step " << k;
+    mbd_->apply(dem_->advance(s));
+    EXPECT_EQ(dem_->particle_steps() - p0, 34 * spheres) << "step " << k;
+    EXPECT_NEAR(dem_->simulation().time() - t0, 34 * dt, 1e-12) << "step " << k;
+    EXPECT_NEAR(dem_->simulation().time(), mbd_->multibody().time(), 1e-12) << "step " << k;
   }
-  EXPECT_NEAR(dem_->simulation().time(), 40 * 3e-4, 0.5 * dt);
+  EXPECT_EQ(dem_->bed_lost_particles(), 0);
 }
 
 TEST_F(Sides, ReleasedSeedsEnterTheBinAndAreReported) {

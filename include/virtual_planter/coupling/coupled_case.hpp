@@ -16,7 +16,7 @@
 //        joint: metering_wheel_shaft}        # optional: turned at the meter's wheel speed
 //   dem:
 //     materials: package://virtual_planter/test/ros/materials_beads.yaml
-//     time_step: 5e-5 s                     # (0, 1e-3] s
+//     time_step: 5e-5 s                     # (0, 1e-3] s, requested; see "Time steps"
 //     threads: 2                            # [1, 256]
 //     skin: 1 mm                            # Verlet skin, (0, 0.1] m
 //     domain_margin: 0.2 m                  # the domain is the bin plus this on every side
@@ -32,8 +32,17 @@
 // paths are relative to base_dir (the case file's folder; the package root for parameters).
 // Every key is checked (presence, unit, range); unknown keys, a contact body without a DEM
 // body entry (or the reverse) and a body listed twice are config::ConfigError naming the file
-// and key. The MBD step need not be a multiple of the DEM step: the DEM side follows the MBD
-// clock with whole DEM steps (dem_side.hpp).
+// and key.
+//
+// Time steps: one MBD step of h = mbd.simulation.time_step is a whole number N of DEM steps by
+// construction. The DEM step used is
+//   dt = h / N,   N = ceil(h / dt_requested)   (ratio less 1e-9 relative, so that
+//                                                5e-4 / 5e-5 stays 10 and is not 11)
+// i.e. the largest whole fraction of h that does not exceed the requested dem.time_step (a
+// request above h gives dt = h). The reference study's 3e-4 s / 9e-6 s = 33.3 becomes N = 34,
+// dt = 8.8235e-6 s: without it the DEM windows alternate 33/33/34 steps and the walls' poses
+// jump by micrometres at each MBD step, comparable with soil-steel overlaps. Programs print
+// time_step_line() at start.
 #pragma once
 
 #include <optional>
@@ -77,7 +86,9 @@ struct DemBody {
 
 struct DemCase {
   std::string materials_file;
-  double time_step = 0.0;  // s
+  double time_step = 0.0;            // s, the step used: h_mbd / steps_per_mbd_step
+  double requested_time_step = 0.0;  // s, dem.time_step as given
+  int steps_per_mbd_step = 1;        // N, DEM steps in one MBD step
   int threads = 1;
   double skin = 1e-3;          // m
   double domain_margin = 0.0;  // m
@@ -107,5 +118,14 @@ CoupledCase load_case_file(const std::string& path, const std::string& package_r
 
 // Number of MBD steps of the run: round(duration / h_mbd), at least 1.
 std::int64_t step_count(const CoupledCase& c);
+
+// N = ceil(h_mbd / dt_requested (1 - 1e-9)), at least 1: the DEM steps in one MBD step (see
+// "Time steps" above). std::invalid_argument unless both steps are positive and N <= 1e9
+// (load_case: config::ConfigError naming dem.time_step).
+int dem_steps_per_mbd_step(double mbd_time_step, double requested_dem_time_step);
+
+// The start-up line of the programs that run a case, e.g.
+//   "DEM time step 8.8235e-06 s = MBD step 0.0003 s / 34 (requested 9e-06 s)"
+std::string time_step_line(const CoupledCase& c);
 
 }  // namespace vp::coupling

@@ -5,12 +5,14 @@
 //
 // advance(states of step k): every contact body is set to its pose and twist at t_k and moves
 // with that twist inside the interval (mesh_body.hpp); the DEM integrates whole steps of dt up
-// to the MBD clock, N_k = round((t_k + h) / dt) - (DEM steps so far), so the DEM time stays
-// within dt/2 of the MBD time without drift; seeds released in the step are injected at the
-// DEM step nearest their release time. The reply holds the wrench averaged over the N_k steps
-// (force, torque about the link origin). CouplingError for a step index other than the next,
-// a time that does not follow the previous step, a missing, repeated or unknown body, a
-// non-finite or non-unit state, or a seed shape the seeds file lacks.
+// to the MBD clock, N_k = round((t_k + h) / dt) - (DEM steps so far). load_case makes dt = h / N
+// (coupled_case.hpp, "Time steps"), so N_k = N in every step and the DEM clock meets the MBD
+// clock at every step's end; the rounding only absorbs round-off in t_k (and keeps a case built
+// in code with another dt within dt/2 of the MBD time, without drift). Seeds released in the
+// step are injected at the DEM step nearest their release time. The reply holds the wrench
+// averaged over the N_k steps (force, torque about the link origin). CouplingError for a step
+// index other than the next, a time that does not follow the previous step, a missing, repeated
+// or unknown body, a non-finite or non-unit state, or a seed shape the seeds file lacks.
 #pragma once
 
 #include <Eigen/Core>
