@@ -1,15 +1,23 @@
 // Tests of the EEPA normal force law against closed forms written here independently (std::pow
-// everywhere, no fast paths), along scripted overlap paths.
+// everywhere, no fast paths), along scripted overlap paths; and the friction and rolling load of
+// the repository's EEPA pairs, whose table the header carries.
 #include "virtual_planter/dem/eepa_normal_force.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "virtual_planter/dem/contact_law.hpp"
+#include "virtual_planter/dem/material_config.hpp"
+#include "virtual_planter/sowing/scenario.hpp"
 
 namespace vp::dem {
 namespace {
@@ -626,6 +634,149 @@ TEST(EepaLaw, CornerCasesSpecificValues) {
   const EepaLaw stiff = make_eepa_law(e, p.e_star, p.r_star);
   EXPECT_TRUE(std::isfinite(stiff.k2));
   EXPECT_GT(stiff.k2, 1e6 * stiff.k1);
+}
+
+// ---- The Coulomb and rolling load of the repository's pairs: the header's table ----
+
+// An EEPA pair of config/materials.yaml as contact_law.cpp builds it, for R* of the default
+// scenario's soil spheres (config/scenario_default.yaml): soil-soil two equal spheres,
+// R* = r / 2; soil-steel sphere-wall, R* = r.
+struct RepositoryPair {
+  std::string name;
+  EepaLaw law;
+  Params p;  // the same constants, for the closed forms
+};
+
+std::vector<RepositoryPair> repository_pairs() {
+  const std::string root = VP_SOURCE_DIR;
+  const sowing::Scenario s = sowing::load_scenario_file(root + "/config/scenario_default.yaml");
+  const MaterialTable t = load_materials_file(s.materials_file);
+  const double r = s.soil_bin.particle_radius;
+  auto pair = [&](const std::string& name, int a, int b, double r_eff) {
+    const PairCoefficients c = make_pair_coefficients(t.material(a), t.material(b), t.pair(a, b));
+    EXPECT_EQ(c.model, ContactModel::kEepa) << name;
+    const Params p{c.youngs_eff,
+                   r_eff,
+                   c.eepa.plasticity_ratio,
+                   c.eepa.loading_exponent,
+                   c.eepa.adhesion_exponent,
+                   c.eepa.surface_energy,
+                   c.eepa.pull_off_force};
+    return RepositoryPair{name, make_eepa_law(c.eepa, c.youngs_eff, r_eff), p};
+  };
+  const int soil = t.index("soil"), steel = t.index("steel");
+  return {pair("soil-soil", soil, soil, 0.5 * r), pair("soil-steel", soil, steel, r)};
+}
+
+// A row of the table: a contact at f_hys = `now`, on the virgin loading branch (peak == now) or
+// unloaded from f_hys = `peak` (unloading branch).
+struct LoadRow {
+  std::string pair, path;
+  std::vector<double> values;  // f_hys N, delta m, k_adh N/m^chi, f_min N, N_f, literal, ratio
+};
+
+LoadRow load_row(const RepositoryPair& rp, double peak, double now) {
+  const EepaLaw& law = rp.law;
+  const double d_max = std::pow((peak - law.f0) / law.k1, 1.0 / law.n);
+  double dm = 0.0;
+  EepaForce f = eepa_normal_force(law, d_max, dm);
+  double d = d_max;
+  if (now < peak) {
+    d = std::pow((now - law.f0) / law.k2 + law.lambda_p * std::pow(d_max, law.n), 1.0 / law.n);
+    f = eepa_normal_force(law, d, dm);
+  }
+  EXPECT_EQ(f.branch, now < peak ? EepaBranch::kUnloading : EepaBranch::kLoading);
+  EXPECT_NEAR(f.force, now, 1e-9 * now);
+  // The literal formula of the design, |f_hys - f0 + k_adh delta^chi|, with k_adh from the
+  // closed form (0 where the unloading branch never reaches f_min).
+  const Ref ref = reference(rp.p, d_max);
+  EXPECT_NEAR(f.k_adh, ref.k_adh, 1e-9 * ref.k_adh);
+  const double literal = std::fabs(f.force - ref.f0 + ref.k_adh * std::pow(d, ref.chi));
+  const double bounded = eepa_friction_normal_load(law, d, f);
+  return {rp.name,
+          now < peak ? "unload" : "load",
+          {f.force, d, f.k_adh, f.f_min, bounded, literal, literal / bounded}};
+}
+
+std::string format_row(const LoadRow& r) {
+  char buf[160];
+  int n = std::snprintf(buf, sizeof buf, "%-10s %-6s", r.pair.c_str(), r.path.c_str());
+  for (double v : r.values) n += std::snprintf(buf + n, sizeof buf - n, " %10.3e", v);
+  return buf;
+}
+
+// The rows of the header's table: "//   <pair> <load|unload> <seven numbers>".
+std::vector<LoadRow> header_rows() {
+  std::ifstream in(std::string(VP_SOURCE_DIR) +
+                   "/include/virtual_planter/dem/eepa_normal_force.hpp");
+  EXPECT_TRUE(in.good());
+  std::vector<LoadRow> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string slashes;
+    LoadRow r;
+    if (!(s >> slashes >> r.pair >> r.path) || slashes != "//" ||
+        (r.pair != "soil-soil" && r.pair != "soil-steel") ||
+        (r.path != "load" && r.path != "unload"))
+      continue;
+    double v;
+    while (s >> v) r.values.push_back(v);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The friction and rolling load N_f of the code (bounded, f_hys - f_min) against the design's
+// literal |f_hys - f0 + k_adh delta^chi| for the soil-soil and soil-steel pairs of
+// config/materials.yaml, at f_hys = 1 N, 0.1 N, 10 mN, 1 mN, just above the load where the
+// adhesive branch is born (delta_max = 1.01 delta*) and below it (0.1 mN), and unloaded from
+// 10 mN to 5 mN. The table is printed, and the header's copy must agree to 1e-3.
+TEST(EepaLaw, FrictionLoadOfTheRepositoryPairsIsTheHeaderTable) {
+  std::vector<LoadRow> rows;
+  for (const RepositoryPair& rp : repository_pairs()) {
+    const EepaLaw& law = rp.law;
+    ASSERT_EQ(law.n, 1.5);  // delta* below is for n = 3/2 and f0 = 0
+    ASSERT_EQ(law.f0, 0.0);
+    // The adhesive branch exists for delta_max > delta* = pull_coeff / (lambda_p k2).
+    const double d_star = law.pull_coeff / (law.lambda_p * law.k2);
+    const double at_birth = law.k1 * std::pow(1.01 * d_star, 1.5);
+    const std::size_t first = rows.size();
+    for (double f : {1.0, 0.1, 0.01, 1e-3, at_birth, 1e-4}) rows.push_back(load_row(rp, f, f));
+    rows.push_back(load_row(rp, 0.01, 0.005));
+    const auto ratio = [&](std::size_t k) { return rows[first + k].values[6]; };
+    // Heavy contacts: the two agree (the pull is small against the load); the literal load
+    // grows without bound towards delta*, N_f stays f_hys - f_min.
+    EXPECT_GT(ratio(0), 1.0);
+    EXPECT_LT(ratio(0), 1.02);
+    for (std::size_t k = 1; k < 5; ++k) EXPECT_GT(ratio(k), ratio(k - 1)) << rp.name << " " << k;
+    EXPECT_GT(ratio(4), 1e3);
+    for (std::size_t k = 0; k < 7; ++k) {
+      const std::vector<double>& v = rows[first + k].values;
+      EXPECT_NEAR(v[4], v[0] - v[3], 1e-12 * v[4]);
+    }
+    // Below delta* (no adhesive branch) the literal load is f_hys, N_f is f_hys - f_min with the
+    // pull reached, f0 - k2 delta_p^n: f_hys / (1 - lambda_p) on virgin loading.
+    const std::vector<double>& light = rows[first + 5].values;
+    EXPECT_EQ(light[2], 0.0);
+    EXPECT_NEAR(light[5], light[0], 1e-12 * light[0]);
+    EXPECT_NEAR(light[4], light[0] / (1.0 - law.lambda_p), 1e-9 * light[0]);
+  }
+  std::printf("EEPA friction/rolling load N_f, code (bounded) against the literal formula:\n");
+  std::printf("%-10s %-6s %10s %10s %10s %10s %10s %10s %10s\n", "pair", "path", "f_hys N",
+              "delta m", "k_adh", "f_min N", "N_f N", "literal N", "ratio");
+  for (const LoadRow& r : rows) std::printf("%s\n", format_row(r).c_str());
+
+  const std::vector<LoadRow> header = header_rows();
+  ASSERT_EQ(header.size(), rows.size()) << "rows of the table in eepa_normal_force.hpp";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(header[i].pair, rows[i].pair) << "row " << i;
+    EXPECT_EQ(header[i].path, rows[i].path) << "row " << i;
+    ASSERT_EQ(header[i].values.size(), rows[i].values.size()) << "row " << i;
+    for (std::size_t j = 0; j < rows[i].values.size(); ++j)
+      EXPECT_NEAR(header[i].values[j], rows[i].values[j], 1e-3 * std::fabs(rows[i].values[j]))
+          << "row " << i << ", column " << j << ": the code gives " << format_row(rows[i]);
+  }
 }
 
 }  // namespace

@@ -116,25 +116,75 @@
 //  4 G*/E* (about 0.8 for nu = 0.3) times S_n, so m_t ~ 0.8 reproduces Hertz-Mindlin; [LIG] uses
 //  8 G* sqrt(R* delta) directly.
 //
-//  Coulomb limit with adhesion: |f_t| <= mu * N_f with (eepa_friction_normal_load())
-//      N_f = | f_hys - f0 + min(k_adh delta^chi, f0 - f_min) |     (k_adh > 0)
-//      N_f = | f_hys - f_min |                                     (k_adh = 0, no adhesive branch)
-//  i.e. the normal force measured from the adhesive branch ([T14] / the design), with the
-//  adhesive term bounded by the largest pull f0 - f_min, the value it has at delta_min. On the
-//  adhesive branch (delta <= delta_min) the bound is inactive and N_f = 0 (the contact is at its
-//  tensile limit and carries no friction); on the unloading and loading branches N_f =
-//  f_hys - f_min, the load measured from the largest pull (JKR-type: friction sees load plus
-//  pull-off), 0 at delta_min, so N_f is continuous in delta. Why the bound: [T14]'s unbounded
-//  k_adh delta^chi extrapolates the adhesive branch beyond delta_min, i.e. gap
-//  (delta/delta_min)^chi; just above delta_max* = pull_coeff / (lambda_p k2), where the adhesive
-//  branch is born, delta_min -> 0+ and k_adh diverges. With chi = 3 (config/materials.yaml
-//  soil-soil) N_f was up to 4e5 times f_hys (77 N against 2e-4 N at delta_max = 1.97 um), and the
-//  friction and rolling torque built on it pumped energy into adhesive packs (KE of 4e8 J). The
-//  no-adhesive-branch case uses the pull actually reached, f_min = f0 - k2 delta_p^n, so N_f is
-//  also continuous in delta_max across delta_max*. N_f <= f_hys - f_min always. [LIG] instead uses
-//  mu |F_n| with the total normal force (damping included), which vanishes where the net normal
-//  force crosses zero even under strong adhesion. The damping force is not part of N_f. The rolling
-//  torque uses the same N_f (contact_law.hpp).
+//  Coulomb limit with adhesion (the friction and rolling load; for a user comparing with EDEM):
+//    The tangential force is limited by |f_t| <= mu N_f and the rolling torque is built on the
+//    same N_f (contact_law.hpp), the normal load of the contact measured from its largest pull
+//    (eepa_friction_normal_load()):
+//      N_f = f_hys - f_min     on the loading and unloading branches (delta > delta_min)
+//      N_f = 0                 on the adhesive branch (delta <= delta_min: at its tensile limit)
+//    JKR-type: friction sees the load plus the pull-off, the force that tears the contact open.
+//    N_f is continuous in delta (0 at delta_min) and in delta_max, and never above
+//    f_hys - f_min; the damping force is not part of it. Where the unloading branch never reaches
+//    the surface-energy pull (no adhesive branch, delta_max <= delta*, below), f_min is the pull
+//    actually reached, f0 - k2 delta_p^n, so that N_f = (f_hys - f0) / (1 - lambda_p) on virgin
+//    loading. As coded: N_f = |f_hys - f0 + min(k_adh delta^chi, f0 - f_min)| (k_adh > 0), and
+//    |f_hys - f_min| where k_adh = 0.
+//
+//    The design (../shared/design.md, after [T14]) writes the literal
+//      N_f = |f_hys - f0 + k_adh delta^chi|
+//    which is ours on the adhesive branch, but on the loading and unloading branches extrapolates
+//    the adhesive branch beyond delta_min: its term is (f0 - f_min) (delta / delta_min)^chi. It
+//    diverges for light contacts: with f0 = 0 and n = 3/2 the adhesive branch is born at
+//    delta_max = delta* = pull_coeff / (lambda_p k2), where delta_min = 0, and just above delta*
+//    k_adh = (f0 - f_min) / delta_min^chi is unbounded. With chi = 3 (config/materials.yaml)
+//    that load reached 4e5 times f_hys in a settling bed (77 N against 2e-4 N at delta_max =
+//    1.97 um), and the friction and rolling torque on it pumped energy into adhesive packs (a
+//    kinetic energy of 4e8 J). Hence the bound.
+//
+//    How far the two depart: config/materials.yaml's EEPA pairs (f0 = 0, n = 3/2, chi = 3) for
+//    the soil spheres of config/scenario_default.yaml (r = 4 mm). soil-soil: two spheres,
+//    R* = 2 mm, E* = 1.429 MPa, lambda_p = 0.5, dgamma = 1 J/m^2, delta* = 1.964 um (f_hys =
+//    0.234 mN); soil-steel: sphere-wall, R* = 4 mm, E* = 2.857 MPa, lambda_p = 0.6,
+//    dgamma = 1.82 J/m^2, delta* = 1.266 um (0.343 mN). Rows: virgin loading ("load") to f_hys
+//    = 1 N, 0.1 N, 10 mN, 1 mN, to delta_max = 1.01 delta* (just above the adhesive branch's
+//    birth) and to 0.1 mN (below it); loaded to 10 mN and unloaded ("unload") to f_hys = 5 mN.
+//    k_adh in N/m^3; N_f ours, literal the design's, ratio = literal / N_f.
+//    test_eepa_normal_force.cpp computes this table and fails when it and these rows differ by
+//    more than 1e-3.
+//
+//   pair       path      f_hys N    delta m      k_adh    f_min N      N_f N  literal N      ratio
+//   soil-soil  load    1.000e+00  5.165e-04  1.112e+08 -3.802e-03  1.004e+00  1.015e+00  1.011e+00
+//   soil-soil  load    1.000e-01  1.113e-04  5.307e+09 -1.765e-03  1.018e-01  1.073e-01  1.055e+00
+//   soil-soil  load    1.000e-02  2.398e-05  2.820e+11 -8.190e-04  1.082e-02  1.389e-02  1.284e+00
+//   soil-soil  load    1.000e-03  5.165e-06  2.872e+13 -3.802e-04  1.380e-03  4.958e-03  3.592e+00
+//   soil-soil  load    2.379e-04  1.983e-06  1.232e+18 -2.356e-04  4.735e-04  9.612e+00  2.030e+04
+//   soil-soil  load    1.000e-04  1.113e-06  0.000e+00 -1.000e-04  2.000e-04  1.000e-04  5.000e-01
+//   soil-soil  unload  5.000e-03  1.979e-05  2.820e+11 -8.190e-04  5.819e-03  7.186e-03  1.235e+00
+//   soil-steel load    1.000e+00  2.583e-04  1.197e+09 -7.352e-03  1.007e+00  1.021e+00  1.013e+00
+//   soil-steel load    1.000e-01  5.564e-05  5.762e+10 -3.413e-03  1.034e-01  1.099e-01  1.063e+00
+//   soil-steel load    1.000e-02  1.199e-05  3.193e+12 -1.584e-03  1.158e-02  1.550e-02  1.338e+00
+//   soil-steel load    1.000e-03  2.583e-06  4.561e+14 -7.352e-04  1.735e-03  8.857e-03  5.104e+00
+//   soil-steel load    3.483e-04  1.279e-06  7.013e+18 -5.173e-04  8.656e-04  1.466e+01  1.693e+04
+//   soil-steel load    1.000e-04  5.564e-07  0.000e+00 -1.500e-04  2.500e-04  1.000e-04  4.000e-01
+//   soil-steel unload  5.000e-03  1.033e-05  3.193e+12 -1.584e-03  6.584e-03  8.520e-03  1.294e+00
+//
+//    What it means for calibrated friction numbers: the load-bearing contacts of a bed carry
+//    10 mN and more (one 4 mm soil sphere weighs 6.8 mN; 0.1 m down the overburden puts about
+//    0.1 N on each sphere). There the two loads differ by 1 to 6 % (0.1 to 1 N) and by 28 to 34 %
+//    (10 mN), so mu and mu_r calibrated with this code (vp_virtual_test) mean nearly what they
+//    would with the literal form. Light contacts part: 3.6 to 5.1 times at 1 mN, without bound
+//    just above delta*, and 0.5 (soil-soil) or 0.4 (soil-steel) times below delta*, where ours
+//    counts the pull reached and the literal form none. Unloading keeps the departure of the
+//    largest load (unloaded from 10 mN to 5 mN: 1.24 and 1.29, near the 1.28 and 1.34 of 10 mN),
+//    as f_min and k_adh follow delta_max. Calibrated mu and mu_r are therefore effective values
+//    for this N_f: the same numbers in a code with the literal form give contacts of a few mN (a
+//    slip-test layer, the surface and toe of a heap, the grains a tool brushes) more friction and
+//    rolling resistance, without bound near delta*, and the lightest ones less;
+//    recalibrate there rather than copy them, above all from the slip and repose tests, which
+//    light contacts dominate. Which form EDEM uses we could not check (its EEPA theory page was
+//    not retrievable, [EDEM]); [LIG] uses a third, mu |F_n| with the total normal force (damping
+//    included), which vanishes where the net normal force crosses zero even under strong
+//    adhesion.
 #pragma once
 
 #include "virtual_planter/dem/material.hpp"
