@@ -58,6 +58,7 @@ add_library(vp_dem
   src/dem/closest_point_triangle.cpp
   src/dem/contact_law.cpp
   src/dem/eepa_normal_force.cpp
+  src/dem/lost_particles.cpp
   src/dem/material.cpp
   src/dem/material_config.cpp
   src/dem/material_io.cpp
@@ -65,6 +66,7 @@ add_library(vp_dem
   src/dem/neighbor_list.cpp
   src/dem/particle_factory.cpp
   src/dem/particle_store.cpp
+  src/dem/rayleigh_time_step.cpp
   src/dem/simulation.cpp
   src/dem/simulation_non_finite.cpp
   src/dem/soil_bed.cpp
@@ -174,7 +176,7 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_scenario test/sowing/test_scenario.cpp vp_sowing)
   vp_gtest(test_triangle_mesh test/dem/test_triangle_mesh.cpp vp_dem)
   vp_gtest(test_closest_point_triangle test/dem/test_closest_point_triangle.cpp vp_dem)
-  vp_gtest(test_eepa_normal_force test/dem/test_eepa_normal_force.cpp vp_dem)
+  vp_gtest(test_eepa_normal_force test/dem/test_eepa_normal_force.cpp vp_sowing)
   vp_gtest(test_eepa_contact test/dem/test_eepa_contact.cpp vp_dem)
   vp_gtest(test_contact_physics test/dem/test_contact_physics.cpp vp_dem)
   vp_gtest(test_mesh_walls test/dem/test_mesh_walls.cpp vp_dem)
@@ -187,6 +189,7 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_clump_template test/dem/test_clump_template.cpp vp_dem)
   vp_gtest(test_particle_factory test/dem/test_particle_factory.cpp vp_dem)
   vp_gtest(test_soil_bed test/dem/test_soil_bed.cpp vp_dem)
+  vp_gtest(test_run_reports test/dem/test_run_reports.cpp vp_dem)
   vp_gtest(test_seed_templates test/sowing/test_seed_templates.cpp vp_sowing)
   vp_gtest(test_seed_drop test/sowing/test_seed_drop.cpp vp_sowing)
   vp_gtest(test_multibody test/mbd/test_multibody.cpp vp_mbd)
