@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "virtual_planter/dem/eepa_normal_force.hpp"
 
@@ -25,6 +26,18 @@ PairCoefficients make_pair_coefficients(const Material& a, const Material& b,
   c.friction = pair.static_friction;
   c.rolling = pair.rolling_friction;
   c.eepa = pair.eepa;
+  if (pair.model == ContactModel::kEepa) {
+    // The law at R* = 1 carries the clamped per-pair factors (k1 = (4/3) E*, pull_coeff).
+    const EepaLaw unit = make_eepa_law(pair.eepa, c.youngs_eff, 1.0);
+    const double chi_power = unit.chi / unit.n;
+    c.eepa_fast = unit.n_is_three_halves && (chi_power == 1.0 || chi_power == 2.0);
+    c.eepa_k1 = unit.k1;
+    c.eepa_lambda = unit.lambda_p;
+    c.eepa_one_minus_lambda = 1.0 - unit.lambda_p;
+    c.eepa_pull = unit.pull_coeff;
+    c.eepa_f0 = unit.f0;
+    c.eepa_chi_power = chi_power;
+  }
   return c;
 }
 
@@ -103,7 +116,8 @@ void hertz_mindlin(const std::vector<PairCoefficients>& table, double dt, Contac
   }
 }
 
-void eepa(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
+// Any exponents: the reference law per contact (eepa_normal_force.hpp).
+void eepa_general(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
   for (int m = 0; m < b.count; ++m) {
     const PairCoefficients& c = table[b.pair[m]];
     const double delta = b.delta[m];
@@ -117,6 +131,73 @@ void eepa(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b
     tangential_and_rolling(c.friction, c.rolling, dt, b, m, load, load,
                            c.eepa.tangential_stiffness_multiplier * s_n, damp_n * c.shear_ratio);
   }
+}
+
+// n = 3/2 and chi = n or 2n: the same law branch free, sqrt only (contact_law.hpp).
+void eepa_fast(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
+  const int count = b.count;
+  for (int m = 0; m < count; ++m) {
+    const PairCoefficients& c = table[b.pair[m]];
+    b.youngs[m] = c.eepa_k1;
+    b.damping[m] = c.damping;
+    b.ratio[m] = c.shear_ratio;
+    b.friction[m] = c.friction;
+    b.rolling[m] = c.rolling;
+    b.e_lambda[m] = c.eepa_lambda;
+    b.e_oml[m] = c.eepa_one_minus_lambda;
+    b.e_pull[m] = c.eepa_pull;
+    b.e_f0[m] = c.eepa_f0;
+    b.e_square[m] = c.eepa_chi_power == 2.0;
+    b.e_mult[m] = c.eepa.tangential_stiffness_multiplier;
+  }
+  constexpr double kLargest = std::numeric_limits<double>::max();
+  for (int m = 0; m < count; ++m) {
+    const double delta = b.delta[m], dm_in = b.delta_max[m];
+    const double sr = std::sqrt(b.r_eff[m]);
+    const double k1 = b.youngs[m] * sr, k2 = k1 / b.e_oml[m], pull = b.e_pull[m] * sr;
+    const double f0 = b.e_f0[m];
+    const double sd = std::sqrt(delta), dn = delta * sd;
+    // Branch free: every lane computes every value and the results are selected (nested
+    // conditionals or skipped roots and divisions would keep the loop from vectorising).
+    // Loading when delta >= delta_max or the history is not finite (a virgin contact).
+    const bool loading = !((delta < dm_in) & (dm_in <= kLargest));
+    const double dmax = loading ? delta : dm_in;
+    const double sq_in = std::sqrt(dm_in);
+    const double sdm = loading ? sd : sq_in;
+    const double dp_n = b.e_lambda[m] * (loading ? dn : dmax * sdm);  // delta_p^n
+    // The adhesive branch of this delta_max (eepa_normal_force.hpp, corner cases); k2 > 0
+    // (E*, R* > 0), so delta_min^n = delta_p^n - (f0 - f_min) / k2 is finite.
+    // gap = f0 - f_min > 0 where the surface-energy pull exceeds f0, else 0 (no pull beyond f0:
+    // delta_min^n = delta_p^n, force f0 below it). Without an adhesive branch
+    // (delta_min^n <= 0) the pull is the one reached at delta = 0, f0 - k2 delta_p^n.
+    const double gap = std::max(f0 + pull * sdm, 0.0);
+    const double dmin_pull = dp_n - gap / k2;
+    const double f_min = dmin_pull > 0.0 ? f0 - gap : f0 - k2 * dp_n;
+    const double dmin_n = std::max(dmin_pull, 0.0);
+    const bool adhesive = dn < (loading ? -1.0 : dmin_n);  // not on the loading branch
+    const double ratio = dn / dmin_n;  // used on the adhesive branch only, where dmin_n > 0
+    const double power = b.e_square[m] > 0.0 ? ratio * ratio : ratio;  // (delta/delta_min)^chi
+    const double f_load = f0 + k1 * dn, f_unload = f0 + k2 * (dn - dp_n), f_adh = f0 - gap * power;
+    const double f_below = adhesive ? f_adh : f_unload;
+    const double f_hys = loading ? f_load : f_below;
+    b.delta_max[m] = dmax;
+    const double s_n = 1.5 * k1 * sd;
+    const double damp_n = b.damping[m] * std::sqrt(s_n * b.m_eff[m]);
+    const double vn = b.vx[m] * b.nx[m] + b.vy[m] * b.ny[m] + b.vz[m] * b.nz[m];
+    b.fn[m] = f_hys - damp_n * vn;
+    const double load = adhesive ? 0.0 : std::fabs(f_hys - f_min);
+    tangential_and_rolling(b.friction[m], b.rolling[m], dt, b, m, load, load, b.e_mult[m] * s_n,
+                           damp_n * b.ratio[m]);
+  }
+}
+
+void eepa(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
+  bool fast = true;
+  for (int m = 0; m < b.count; ++m) fast = fast && table[b.pair[m]].eepa_fast;
+  if (fast)
+    eepa_fast(table, dt, b);
+  else
+    eepa_general(table, dt, b);
 }
 
 }  // namespace

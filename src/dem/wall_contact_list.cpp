@@ -131,6 +131,10 @@ void update_wall_contacts(WallContactList::Group& g, const WallHit* hits, const 
                           int count) {
   constexpr double kCosMaxTurn = 0.5;  // 60 deg
   const int old_count = g.count;
+  if (count == 1 && old_count == 1 && g.contact[0].triangle == hits[0].triangle) {
+    g.contact[0].normal = normals[0];  // the common case: one contact going on
+    return;
+  }
   WallContact old[WallContactList::kMaxContacts];
   bool used[WallContactList::kMaxContacts] = {};
   std::copy(g.contact, g.contact + old_count, old);

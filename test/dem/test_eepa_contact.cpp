@@ -9,7 +9,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <random>
+#include <vector>
 
+#include "virtual_planter/dem/eepa_normal_force.hpp"
 #include "virtual_planter/dem/simulation.hpp"
 
 using vp::dem::Vec3;
@@ -179,5 +182,102 @@ TEST(EepaContact, AdhesivePackComesToRestAtTwoTimeSteps) {
     EXPECT_EQ(run.lost, 0) << "dt " << dt;
     EXPECT_LT(run.highest, 0.045) << "dt " << dt;
     EXPECT_LT(run.kinetic_energy, 2e-5) << "dt " << dt;
+  }
+}
+
+// The batch kernel for n = 3/2 with chi = n or 2n (sqrt only) against the reference law per
+// contact (eepa_normal_force.hpp, taken for every contact of a batch that holds one pair with
+// another exponent): the same normal force, tangential force, rolling torque, spring and
+// largest overlap to round-off, over virgin, loading, unloading and adhesive contacts of
+// sphere-sized overlaps, with and without a constant pull-off, for chi = 1.5 and 3.
+TEST(EepaContact, BatchKernelEqualsTheReferenceLaw) {
+  vp::dem::MaterialTable t;
+  const int a = t.add_material(vp::dem::material_from_shear_modulus("soil", 2600.0, 1e6, 0.3));
+  const int b = t.add_material(vp::dem::material_from_shear_modulus("steel", 7800.0, 7e10, 0.3));
+  std::vector<vp::dem::PairCoefficients> table;
+  const double chis[] = {1.5, 3.0, 3.0, 2.5};  // the last one: the general path
+  const double pulls[] = {0.0, 0.0, -2e-4, 0.0};
+  for (int k = 0; k < 4; ++k) {
+    vp::dem::MaterialPair p;
+    p.model = vp::dem::ContactModel::kEepa;
+    p.restitution = 0.5;
+    p.static_friction = 0.6;
+    p.rolling_friction = 0.3;
+    p.eepa.plasticity_ratio = 0.5 + 0.05 * k;
+    p.eepa.loading_exponent = 1.5;
+    p.eepa.adhesion_exponent = chis[k];
+    p.eepa.surface_energy = 1.0 + 0.3 * k;
+    p.eepa.pull_off_force = pulls[k];
+    p.eepa.tangential_stiffness_multiplier = 0.67;
+    table.push_back(vp::dem::make_pair_coefficients(t.material(a), t.material(k % 2 ? b : a), p));
+  }
+  EXPECT_TRUE(table[0].eepa_fast && table[1].eepa_fast && table[2].eepa_fast);
+  EXPECT_FALSE(table[3].eepa_fast);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  vp::dem::ContactBatch fast{}, general{};
+  const int n = 240;
+  int branches[3] = {0, 0, 0};
+  for (vp::dem::ContactBatch* batch : {&fast, &general}) {
+    rng.seed(7);
+    for (int m = 0; m < n; ++m) {
+      vp::dem::ContactBatch& c = *batch;
+      c.pair[m] = m % 3;
+      c.r_eff[m] = 0.001 + 0.003 * u(rng);
+      c.m_eff[m] = 1e-4 * (0.5 + u(rng));
+      c.i_eff[m] = 1e-10 * (0.5 + u(rng));
+      const double dmax = 1e-7 * std::pow(1e3, u(rng));  // 0.1 to 100 um
+      const int kind = m % 4;  // virgin, loading beyond dmax, unloading, deep unloading
+      c.delta_max[m] = kind == 0 ? 0.0 : dmax;
+      c.delta[m] = kind == 1   ? dmax * (1.0 + u(rng))
+                   : kind == 2 ? dmax * (0.5 + 0.5 * u(rng))
+                               : dmax * 0.5 * u(rng) + 1e-12;
+      const Vec3 nrm = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+      c.nx[m] = nrm.x();
+      c.ny[m] = nrm.y();
+      c.nz[m] = nrm.z();
+      c.vx[m] = u(rng) - 0.5;
+      c.vy[m] = u(rng) - 0.5;
+      c.vz[m] = u(rng) - 0.5;
+      c.wx[m] = u(rng) - 0.5;
+      c.wy[m] = u(rng) - 0.5;
+      c.wz[m] = u(rng) - 0.5;
+      c.sx[m] = 1e-6 * (u(rng) - 0.5);
+      c.sy[m] = 1e-6 * (u(rng) - 0.5);
+      c.sz[m] = 1e-6 * (u(rng) - 0.5);
+      if (batch == &fast) {
+        double h = c.delta_max[m];
+        const vp::dem::EepaLaw law =
+            vp::dem::make_eepa_law(table[c.pair[m]].eepa, table[c.pair[m]].youngs_eff, c.r_eff[m]);
+        ++branches[int(vp::dem::eepa_normal_force(law, c.delta[m], h).branch)];
+      }
+    }
+    batch->count = n;
+  }
+  general.pair[n] = 3;  // one contact of the general pair sends the batch the reference way
+  general.delta[n] = 1e-6;
+  general.r_eff[n] = 0.002;
+  general.m_eff[n] = 1e-4;
+  general.i_eff[n] = 1e-10;
+  general.nz[n] = 1.0;
+  general.count = n + 1;
+  vp::dem::evaluate_contacts(table, vp::dem::ContactModel::kEepa, 1e-5, fast);
+  vp::dem::evaluate_contacts(table, vp::dem::ContactModel::kEepa, 1e-5, general);
+  EXPECT_GT(branches[0], 20);
+  EXPECT_GT(branches[1], 20);
+  EXPECT_GT(branches[2], 5) << "adhesive contacts";
+  auto near = [](double x, double y, const char* what, int m) {
+    EXPECT_NEAR(x, y, 1e-11 * std::max(std::abs(y), 1e-6)) << what << " of contact " << m;
+  };
+  for (int m = 0; m < n; ++m) {
+    near(fast.fn[m], general.fn[m], "normal force", m);
+    near(fast.delta_max[m], general.delta_max[m], "delta_max", m);
+    for (auto f :
+         {&vp::dem::ContactBatch::tx, &vp::dem::ContactBatch::ty, &vp::dem::ContactBatch::tz,
+          &vp::dem::ContactBatch::rx, &vp::dem::ContactBatch::ry, &vp::dem::ContactBatch::rz})
+      near((fast.*f)[m], (general.*f)[m], "tangential force or rolling torque", m);
+    for (auto f :
+         {&vp::dem::ContactBatch::sx, &vp::dem::ContactBatch::sy, &vp::dem::ContactBatch::sz})
+      EXPECT_NEAR((fast.*f)[m], (general.*f)[m], 1e-18) << "spring of contact " << m;
   }
 }

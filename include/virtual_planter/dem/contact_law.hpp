@@ -27,6 +27,12 @@
 // sqrt(multiplier) times the normal coefficient; friction and rolling resistance are bounded by
 // the load measured from the adhesive branch, N_f = |f_hys - f0 + min(k_adh delta^chi, f0 - f_min)|
 // (eepa_friction_normal_load(): bounded by f_hys - f_min), with the rolling cap above.
+// The batch kernel for n = 3/2 with chi = n or 2n (soil: chi = 3) evaluates the same law branch
+// free in one SIMD loop: sqrt only (delta^(3/2) = delta sqrt(delta), delta_min^chi from
+// delta_min^n), and N_f = 0 on the adhesive branch, |f_hys - f_min| on the others, which is the
+// formula above there (k_adh delta^chi >= f0 - f_min for delta >= delta_min). Nothing derived
+// from delta_max is stored: recomputing it (two sqrt, a division) costs less than the memory
+// traffic of keeping it in the history. Other exponents use eepa_normal_force() per contact.
 #pragma once
 
 #include <vector>
@@ -46,6 +52,19 @@ struct PairCoefficients {
   double friction = 0.0;     // mu
   double rolling = 0.0;      // mu_r
   EepaParameters eepa;
+  // EEPA with n = 3/2 and chi = n or 2n (eepa_fast): the per-pair factors of the per-contact
+  // constants of eepa_normal_force.hpp, so that a contact needs sqrt(R*) and no pow or cbrt:
+  //   k1 = eepa_k1 sqrt(R*)   (eepa_k1 = (4/3) E*),   k2 = k1 / eepa_one_minus_lambda,
+  //   -f_min = eepa_pull sqrt(R*) sqrt(delta_max)   (eepa_pull = (3/2) pi dgamma lambda_p^(1/3)),
+  // and on the adhesive branch k_adh delta^chi = (f0 - f_min) (delta^n / delta_min^n)^(chi/n)
+  // with chi/n = eepa_chi_power (1 or 2).
+  bool eepa_fast = false;
+  double eepa_k1 = 0.0;                // N/m^2
+  double eepa_one_minus_lambda = 1.0;  // 1 - lambda_p
+  double eepa_lambda = 0.0;            // lambda_p
+  double eepa_pull = 0.0;              // N/m
+  double eepa_f0 = 0.0;                // N
+  double eepa_chi_power = 1.0;         // chi / n
 };
 
 PairCoefficients make_pair_coefficients(const Material& a, const Material& b,
