@@ -109,6 +109,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
     w.put(b.omega);
     w.put_vector(b.world_vertices);
     w.put_vector(b.vertices_at_build);
+    w.put(b.slack);
     w.put(b.impulse);
     w.put(b.angular_impulse);
     w.put(b.window);
@@ -131,6 +132,8 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put(time_);
   w.put(next_id_);
   w.put(lost_);
+  w.put(wall_builds_);
+  w.put(wall_build_drift_);
   w.put(builds_);
   w.put<std::uint8_t>(parallel_);
   w.put<std::uint8_t>(needs_build_);
@@ -184,6 +187,7 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
     b.omega = r.get<Vec3>();
     b.world_vertices = r.get_vector<Vec3>();
     b.vertices_at_build = r.get_vector<Vec3>();
+    b.slack = r.get<double>();
     b.impulse = r.get<Vec3>();
     b.angular_impulse = r.get<Vec3>();
     b.window = r.get<double>();
@@ -210,6 +214,8 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   sim.time_ = r.get<double>();
   sim.next_id_ = r.get<std::int64_t>();
   sim.lost_ = r.get<std::int64_t>();
+  sim.wall_builds_ = r.get<std::int64_t>();
+  sim.wall_build_drift_ = r.get<double>();
   sim.builds_ = r.get<std::int64_t>();
   sim.parallel_ = r.get<std::uint8_t>() != 0;
   sim.needs_build_ = r.get<std::uint8_t>() != 0;

@@ -292,15 +292,46 @@ void Simulation::rebuild() {
 
   WallContactList old_walls = std::move(walls_);
   walls_ = WallContactList{};
-  walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, neighbors_.range);
+  walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, 0.0, neighbors_.range);
   walls_.take_history(old_walls, new_to_old);
   wall_scratch_.resize(settings_.threads * walls_.max_candidates);
 
   position_at_build_ = particles_.position;
+  wall_build_drift_ = 0.0;
   parallel_ = settings_.threads > 1 && particles_.size() >= settings_.parallel_min_particles;
-  for (MeshBody& b : bodies_) b.vertices_at_build = b.world_vertices;
+  mark_wall_build(0.0);
   ++builds_;
   needs_build_ = false;
+}
+
+void Simulation::mark_wall_build(double drift) {
+  double r_max = 0.0;
+  for (double r : particles_.radius) r_max = std::max(r_max, r);
+  const Vec3 glo = grid_.origin,
+             ghi = grid_.origin + grid_.cell * Vec3(grid_.nx, grid_.ny, grid_.nz);
+  for (MeshBody& b : bodies_) {
+    b.vertices_at_build = b.world_vertices;
+    Vec3 lo = b.world_vertices.front(), hi = lo;
+    for (const Vec3& v : b.world_vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    const double gap = (glo - hi).cwiseMax(lo - ghi).cwiseMax(Vec3::Zero()).norm();
+    b.slack = std::max(0.0, gap - drift - r_max - settings_.skin);
+  }
+}
+
+void Simulation::rebuild_walls(double drift) {
+  WallContactList old_walls = std::move(walls_);
+  walls_ = WallContactList{};
+  walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, drift, neighbors_.range);
+  std::vector<std::int32_t> same(particles_.size());
+  for (std::size_t i = 0; i < same.size(); ++i) same[i] = std::int32_t(i);
+  walls_.take_history(old_walls, same);
+  wall_scratch_.resize(settings_.threads * walls_.max_candidates);
+  mark_wall_build(drift);
+  wall_build_drift_ = drift;
+  ++wall_builds_;
 }
 
 void Simulation::process_pairs(ContactBatch& b, ContactModel model) {
@@ -719,9 +750,21 @@ void Simulation::step(std::int64_t steps) {
     double body_move = 0.0;
     for (MeshBody& b : bodies_) {
       b.advance(settings_.time_step);
-      body_move = std::max(body_move, b.max_displacement());
+      body_move = std::max(body_move, b.max_displacement() - b.slack);
     }
-    if (moved + body_move > 0.5 * settings_.skin) rebuild();
+    // Particles moved half the skin: everything is rebuilt. A moving wall alone only needs its
+    // candidate list again (the wall list is valid while the particles' drift since it was
+    // built plus the walls' displacement stay below half the skin), which spares the re-sort
+    // and the pair lists of a bed that a machine drives through.
+    const double half_skin = 0.5 * settings_.skin;
+    if (moved > half_skin) {
+      rebuild();
+    } else if (moved + wall_build_drift_ + body_move > half_skin) {
+      if (moved > 0.5 * half_skin)
+        rebuild();
+      else
+        rebuild_walls(moved);
+    }
     compute_forces(true);
     sum_clump_forces();
     time_ += settings_.time_step;

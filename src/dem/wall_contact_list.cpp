@@ -10,7 +10,8 @@ namespace vp::dem {
 
 void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>& bodies,
                             const CellGrid& g, const std::vector<std::int64_t>& cell_start,
-                            double skin, const std::vector<std::int32_t>& particle_range) {
+                            double skin, double drift,
+                            const std::vector<std::int32_t>& particle_range) {
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   std::vector<std::array<std::int32_t, 3>> hits;  // (particle, body, triangle)
@@ -21,8 +22,10 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
       const Vec3& va = body.world_vertices[tri[0]];
       const Vec3& vb = body.world_vertices[tri[1]];
       const Vec3& vc = body.world_vertices[tri[2]];
-      const Vec3 lo = va.cwiseMin(vb).cwiseMin(vc).array() - (r_max + skin);
-      const Vec3 hi = va.cwiseMax(vb).cwiseMax(vc).array() + (r_max + skin);
+      // Cells hold the particles by their positions at the grid's build, up to `drift` ago.
+      const double margin = r_max + skin + drift;
+      const Vec3 lo = va.cwiseMin(vb).cwiseMin(vc).array() - margin;
+      const Vec3 hi = va.cwiseMax(vb).cwiseMax(vc).array() + margin;
       const Vec3 glo = g.origin, ghi = g.origin + g.cell * Vec3(g.nx, g.ny, g.nz);
       if ((lo.array() > ghi.array()).any() || (hi.array() < glo.array()).any()) continue;
       const int x0 = g.clamp_coord(lo.x(), g.origin.x(), g.nx);

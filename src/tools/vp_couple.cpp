@@ -73,7 +73,9 @@ int main(int argc, char** argv) {
     });
     std::cout << "coupled run: " << mbd.step_count() << " steps, "
               << dem.simulation().particles().size() << " spheres, coupling loop "
-              << elapsed() - t_start << " s; wrote " << output << "/coupling.csv and inputs/\n"
+              << elapsed() - t_start << " s, " << dem.simulation().neighbor_builds()
+              << " neighbour builds, " << dem.simulation().wall_builds()
+              << " wall-list builds; wrote " << output << "/coupling.csv and inputs/\n"
               << vp::dem::lost_particles_line("bed making", dem.bed_lost_particles()) << "\n"
               << vp::dem::lost_particles_line("coupled run", dem.simulation().lost_particles())
               << "\n";

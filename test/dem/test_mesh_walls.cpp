@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "virtual_planter/dem/closest_point_triangle.hpp"
 #include "virtual_planter/dem/dem_error.hpp"
 #include "virtual_planter/dem/simulation.hpp"
 
@@ -308,11 +309,32 @@ TEST(MeshWalls, PistonImpulseEqualsMomentumGiven) {
     impulse += wr.force * dt;
     angular += (wr.torque + pk.cross(wr.force)) * dt;
     max_force = std::max(max_force, wr.force.norm());
+    // Every triangle a sphere touches is among its wall candidates, also between the rebuilds
+    // of the wall list alone that the moving piston causes.
+    const ParticleStore& ps = sim.particles();
+    const vp::dem::MeshBody& body = sim.bodies()[piston];
+    const vp::dem::WallContactList& wl = sim.wall_contacts();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      for (std::size_t t = 0; t < body.mesh.triangles.size(); ++t) {
+        const auto& tri = body.mesh.triangles[t];
+        const Vec3 c = vp::dem::closest_point_on_triangle(
+                           ps.position[i], body.world_vertices[tri[0]], body.world_vertices[tri[1]],
+                           body.world_vertices[tri[2]])
+                           .point;
+        if ((c - ps.position[i]).norm() >= ps.radius[i]) continue;
+        bool listed = false;
+        for (const auto& g : wl.groups)
+          if (g.particle == int(i))
+            for (std::int64_t e = g.first; e < g.last; ++e) listed |= wl.triangles[e] == int(t);
+        ASSERT_TRUE(listed) << "sphere " << i << " touches triangle " << t << " unlisted, step "
+                            << k;
+      }
     if (k == push + back - 1) {
       EXPECT_EQ(wr.force.norm(), 0.0) << "piston still in contact";
     }
   }
   EXPECT_GT(max_force, 0.0);
+  EXPECT_GT(sim.wall_builds(), 5) << "the piston's motion alone rebuilds the wall list";
   const ParticleStore& p = sim.particles();
   ASSERT_EQ(p.size(), 75u);
   Vec3 momentum = Vec3::Zero(), ang_momentum = Vec3::Zero();

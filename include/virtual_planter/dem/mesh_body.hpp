@@ -30,6 +30,10 @@ struct MeshBody {
   Vec3 omega = Vec3::Zero();
   std::vector<Vec3> world_vertices;     // current
   std::vector<Vec3> vertices_at_build;  // at the last neighbour-list build
+  // m, how much farther than r_max + skin the body was from every particle at that build (the
+  // distance between its bounding box and the particles' grid): it may move that much more
+  // before its wall list can miss a contact (0 for a body among the particles).
+  double slack = 0.0;
   Vec3 impulse = Vec3::Zero();          // N*s since the window began
   Vec3 angular_impulse = Vec3::Zero();  // N*m*s about the origin
   double window = 0.0;                  // s

@@ -4,10 +4,13 @@
 //   v += dt/2 (F/m + g),  w += dt/2 T/I,  x += dt v;   forces at the new positions;
 //   v += dt/2 (F/m + g),  w += dt/2 T/I                     (I = 2/5 m r^2, solid sphere)
 // Contact forces: contact_law.hpp. Neighbours: neighbor_list.hpp, rebuilt when the largest
-// particle displacement plus the largest wall displacement since the last build exceeds skin/2;
-// at each build particles are re-sorted by cell and those outside the domain are removed and
-// counted. OpenMP over `threads` threads; the result is bitwise the same for the same inputs
-// and thread count (fixed partition, fixed summation order, no atomics).
+// particle displacement since the last build exceeds skin/2; at each build particles are
+// re-sorted by cell and those outside the domain are removed and counted. The wall contact
+// candidates (wall_contact_list.hpp) are rebuilt with them, and on their own when the
+// particles' drift since the wall list was built plus the largest wall displacement exceeds
+// skin/2 (a machine moving through a bed; a full rebuild instead once the particles have
+// drifted a quarter of the skin). OpenMP over `threads` threads; the result is bitwise the same for
+// the same inputs and thread count (fixed partition, fixed summation order, no atomics).
 //
 // Time step: refused (DemError) above max_rayleigh_fraction of the smallest Rayleigh time step
 // of the particles (rayleigh_time_step.hpp; the message names the material and radius of the
@@ -113,6 +116,8 @@ class Simulation {
   // Spheres removed for leaving the domain (clump members included).
   std::int64_t lost_particles() const { return lost_; }
   std::int64_t neighbor_builds() const { return builds_; }
+  // Rebuilds of the wall contact candidates alone (a wall moved, the particles did not).
+  std::int64_t wall_builds() const { return wall_builds_; }
   // Particle-particle pairs that overlap now.
   std::int64_t contact_count() const;
   const SimulationSettings& settings() const { return settings_; }
@@ -120,6 +125,12 @@ class Simulation {
  private:
   void check_time_step() const;
   void rebuild();
+  // The wall contact candidates only (particles kept in place, `drift` m from their positions
+  // at the last rebuild), when the walls have moved but the particles have not.
+  void rebuild_walls(double drift);
+  // After a (wall) build, the particles `drift` m from the grid's positions: each body's
+  // vertices and slack (mesh_body.hpp) as of now.
+  void mark_wall_build(double drift);
   // Contact forces into the (zeroed) force and torque arrays; with `accumulate` (a real step,
   // not the initial evaluation) the wall impulses of one step are added to the bodies' windows.
   void compute_forces(bool accumulate);
@@ -181,7 +192,9 @@ class Simulation {
   std::int64_t next_id_ = 0;
   std::int64_t lost_ = 0;
   std::int64_t builds_ = 0;
-  bool parallel_ = false;  // run the OpenMP regions on the whole team (set at each build)
+  std::int64_t wall_builds_ = 0;
+  double wall_build_drift_ = 0.0;  // m, particles' largest drift at the last wall-only build
+  bool parallel_ = false;          // run the OpenMP regions on the whole team (set at each build)
   bool needs_build_ = true;
   bool forces_valid_ = false;
 };

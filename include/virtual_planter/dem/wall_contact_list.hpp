@@ -75,9 +75,11 @@ struct WallContactList {
   std::vector<std::int64_t> range;      // thread t owns groups [range[t], range[t+1])
   std::int64_t max_candidates = 0;      // largest last - first over the groups
 
-  // `particle_range` are the neighbour list's thread ranges of particles.
+  // `particle_range` are the neighbour list's thread ranges of particles; `grid` and
+  // `cell_start` sort the particles by their cells at the last neighbour build, which they have
+  // left by at most `drift` (m) since.
   void build(const ParticleStore& p, const std::vector<MeshBody>& bodies, const CellGrid& grid,
-             const std::vector<std::int64_t>& cell_start, double skin,
+             const std::vector<std::int64_t>& cell_start, double skin, double drift,
              const std::vector<std::int32_t>& particle_range);
   // Sets max_candidates from the groups (build() does; a loaded list needs it).
   void count_candidates();
