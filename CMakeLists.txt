@@ -70,6 +70,7 @@ add_library(vp_dem
   src/dem/simulation.cpp
   src/dem/simulation_non_finite.cpp
   src/dem/soil_bed.cpp
+  src/dem/step_ratio.cpp
   src/dem/trajectory_csv.cpp
   src/dem/triangle_mesh.cpp
   src/dem/vtk_series.cpp

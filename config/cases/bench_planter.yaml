@@ -4,8 +4,8 @@
 # EEPA soil bed of config/materials.yaml (soil-soil and soil-steel EEPA) of about 52,000
 # spheres of 4 mm. The machine starts with the furrower's tip 20 mm before the bed's front
 # edge (a share buried in a settled bed would blow it apart), so the furrower cuts into the
-# bed at working depth and opens a furrow over the 0.3 s; the discs and the press wheel ride
-# behind the bed. The DEM step is 2e-5 s = 3e-4 s / 15 (0.03 of the soil's Rayleigh step).
+# bed at working depth and opens a furrow over the 0.3 s (draught about 50 N); the covering
+# discs reach the bed's front edge near the end, the press wheel stays behind it. The DEM step is 2e-5 s = 3e-4 s / 15 (0.03 of the soil's Rayleigh step).
 # Format: include/virtual_planter/coupling/coupled_case.hpp.
 #   .ws/devel/lib/virtual_planter/vp_couple config/cases/bench_planter.yaml --output output/bench_planter
 urdf: package://virtual_planter/urdf/planter.urdf

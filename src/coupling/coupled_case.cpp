@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "virtual_planter/dem/step_ratio.hpp"
+
 namespace vp::coupling {
 
 namespace {
@@ -115,7 +117,8 @@ CoupledCase load_case(const ConfigNode& root, const std::string& package_root,
   c.dem = load_dem(root.child("dem"), package_root, base_dir);
   c.dem.requested_time_step = c.dem.time_step;
   try {
-    c.dem.steps_per_mbd_step = dem_steps_per_mbd_step(c.mbd.settings.time_step, c.dem.time_step);
+    c.dem.steps_per_mbd_step =
+        dem::dem_steps_per_mbd_step(c.mbd.settings.time_step, c.dem.time_step);
   } catch (const std::invalid_argument& e) {
     throw root.error("dem.time_step", e.what());
   }
@@ -142,18 +145,6 @@ CoupledCase load_case_file(const std::string& path, const std::string& package_r
 
 std::int64_t step_count(const CoupledCase& c) {
   return std::max<std::int64_t>(1, std::llround(c.duration / c.mbd.settings.time_step));
-}
-
-int dem_steps_per_mbd_step(double mbd_time_step, double requested_dem_time_step) {
-  constexpr double kMaxSteps = 1e9;
-  const double ratio = mbd_time_step / requested_dem_time_step;
-  if (!(mbd_time_step > 0.0 && requested_dem_time_step > 0.0 && ratio <= kMaxSteps)) {
-    std::ostringstream msg;
-    msg << "MBD step " << mbd_time_step << " s and DEM step " << requested_dem_time_step
-        << " s must be positive with at most " << kMaxSteps << " DEM steps in an MBD step";
-    throw std::invalid_argument(msg.str());
-  }
-  return std::max(1, int(std::ceil(ratio * (1.0 - 1e-9))));
 }
 
 std::string time_step_line(const CoupledCase& c) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "virtual_planter/dem/step_ratio.hpp"
+
 namespace vp::sowing {
 
 using config::ConfigNode;
@@ -34,17 +36,16 @@ Scenario load_scenario(const ConfigNode& root) {
   const ConfigNode n = root.child("scenario");
   Scenario s;
   s.forward_speed = n.get_quantity("forward_speed", Dimension::kVelocity, Range::left_open(0, 5));
-  s.speed_ramp_time =
-      n.get_quantity("speed_ramp_time", Dimension::kTime, Range::closed(0.0, 10.0));
+  s.speed_ramp_time = n.get_quantity("speed_ramp_time", Dimension::kTime, Range::closed(0.0, 10.0));
   s.duration = n.get_quantity("duration", Dimension::kTime, Range::left_open(0.0, 600.0));
-  s.mbd_time_step =
-      n.get_quantity("mbd_time_step", Dimension::kTime, Range::left_open(0.0, 1e-2));
-  s.dem_time_step =
-      n.get_quantity("dem_time_step", Dimension::kTime, Range::left_open(0.0, 1e-3));
+  s.mbd_time_step = n.get_quantity("mbd_time_step", Dimension::kTime, Range::left_open(0.0, 1e-2));
+  s.dem_time_step = n.get_quantity("dem_time_step", Dimension::kTime, Range::left_open(0.0, 1e-3));
   if (s.dem_time_step > s.mbd_time_step)
     throw n.error("dem_time_step", "must not exceed mbd_time_step");
-  s.plant_spacing =
-      n.get_quantity("plant_spacing", Dimension::kLength, Range::closed(0.02, 2.0));
+  s.requested_dem_time_step = s.dem_time_step;
+  s.dem_steps_per_mbd_step = dem::dem_steps_per_mbd_step(s.mbd_time_step, s.dem_time_step);
+  s.dem_time_step = s.mbd_time_step / s.dem_steps_per_mbd_step;
+  s.plant_spacing = n.get_quantity("plant_spacing", Dimension::kLength, Range::closed(0.02, 2.0));
   s.sowing_depth = n.get_quantity("sowing_depth", Dimension::kLength, Range::closed(0.01, 0.2));
   s.seed_shape = n.get_choice("seed_shape", {"horse_tooth", "spherical", "wedge", "irregular"});
   s.soil_bin = read_bin(n.child("soil_bin"));

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     std::cout << "scenario " << argv[1] << ": valid\n"
               << "  forward speed " << s.forward_speed << " m/s, duration " << s.duration
               << " s, time steps MBD " << s.mbd_time_step << " s / DEM " << s.dem_time_step
-              << " s\n"
+              << " s (= MBD / " << s.dem_steps_per_mbd_step << ", requested "
+              << s.requested_dem_time_step << " s)\n"
               << "  soil bin " << s.soil_bin.length << " x " << s.soil_bin.width << " m, soil "
               << s.soil_bin.soil_depth << " m deep, particle radius " << s.soil_bin.particle_radius
               << " m\n"

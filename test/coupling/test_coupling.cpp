@@ -12,6 +12,7 @@
 #include "virtual_planter/coupling/body_match.hpp"
 #include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/coupling/coupling_error.hpp"
+#include "virtual_planter/dem/step_ratio.hpp"
 #include "virtual_planter/dem/triangle_mesh.hpp"
 
 namespace {
@@ -183,7 +184,7 @@ TEST_F(Sides, DemSideRefusesAWrongStepTimeOrBody) {
 // N = ceil(h / dt_requested) with a relative tolerance of 1e-9: whole ratios stay as they are
 // even where the division rounds up by an ulp (5e-4 / 5e-5 = 10.000000000000002).
 TEST(CoupledCase, DemStepsPerMbdStepRoundUpOnlyRealFractions) {
-  using vp::coupling::dem_steps_per_mbd_step;
+  using vp::dem::dem_steps_per_mbd_step;
   EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 9e-6), 34);  // 33.3: the reference study's pair
   EXPECT_EQ(dem_steps_per_mbd_step(5e-4, 5e-5), 10);
   EXPECT_EQ(dem_steps_per_mbd_step(3e-4, 1e-4), 3);

@@ -7,13 +7,15 @@ using vp::config::ConfigError;
 using vp::config::ConfigNode;
 
 TEST(Scenario, DefaultFileLoads) {
-  const auto s = vp::sowing::load_scenario_file(std::string(VP_SOURCE_DIR) +
-                                                "/config/scenario_default.yaml");
+  const auto s =
+      vp::sowing::load_scenario_file(std::string(VP_SOURCE_DIR) + "/config/scenario_default.yaml");
   EXPECT_EQ(s.forward_speed, 1.11);
   EXPECT_EQ(s.speed_ramp_time, 0.2);
   EXPECT_EQ(s.duration, 5.0);
   EXPECT_EQ(s.mbd_time_step, 3e-4);
-  EXPECT_EQ(s.dem_time_step, 9e-6);
+  EXPECT_EQ(s.requested_dem_time_step, 9e-6);
+  EXPECT_EQ(s.dem_steps_per_mbd_step, 34);  // 33.3 DEM steps: the DEM step divides the MBD step
+  EXPECT_EQ(s.dem_time_step, 3e-4 / 34);
   EXPECT_EQ(s.plant_spacing, 0.24);
   EXPECT_DOUBLE_EQ(s.sowing_depth, 0.05);
   EXPECT_EQ(s.seed_shape, "horse_tooth");

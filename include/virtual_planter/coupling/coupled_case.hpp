@@ -119,11 +119,6 @@ CoupledCase load_case_file(const std::string& path, const std::string& package_r
 // Number of MBD steps of the run: round(duration / h_mbd), at least 1.
 std::int64_t step_count(const CoupledCase& c);
 
-// N = ceil(h_mbd / dt_requested (1 - 1e-9)), at least 1: the DEM steps in one MBD step (see
-// "Time steps" above). std::invalid_argument unless both steps are positive and N <= 1e9
-// (load_case: config::ConfigError naming dem.time_step).
-int dem_steps_per_mbd_step(double mbd_time_step, double requested_dem_time_step);
-
 // The start-up line of the programs that run a case, e.g.
 //   "DEM time step 8.8235e-06 s = MBD step 0.0003 s / 34 (requested 9e-06 s)"
 std::string time_step_line(const CoupledCase& c);

@@ -21,12 +21,14 @@ struct Scenario {
   double speed_ramp_time = 0.0;  // s, linear ramp from rest
   double duration = 0.0;         // s of simulated time
   double mbd_time_step = 0.0;    // s
-  double dem_time_step = 0.0;    // s
-  double plant_spacing = 0.0;    // m, target seed spacing
-  double sowing_depth = 0.0;     // m, furrower working depth
-  std::string seed_shape;        // horse_tooth | spherical | wedge | irregular
+  double dem_time_step = 0.0;    // s, mbd_time_step / dem_steps_per_mbd_step (step_ratio.hpp)
+  double requested_dem_time_step = 0.0;  // s, as the file gives it
+  int dem_steps_per_mbd_step = 1;
+  double plant_spacing = 0.0;  // m, target seed spacing
+  double sowing_depth = 0.0;   // m, furrower working depth
+  std::string seed_shape;      // horse_tooth | spherical | wedge | irregular
   SoilBin soil_bin;
-  std::string materials_file;    // resolved against the scenario file's folder
+  std::string materials_file;  // resolved against the scenario file's folder
   long random_seed = 0;
   long threads = 1;
 };
