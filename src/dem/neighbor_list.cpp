@@ -1,5 +1,7 @@
 #include "virtual_planter/dem/neighbor_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 namespace vp::dem {
@@ -37,19 +39,30 @@ void NeighborList::build(const ParticleStore& p, const CellGrid& grid,
     return (p.position[i] - p.position[j]).squaredNorm() < cut * cut &&
            (p.clump[i] < 0 || p.clump[i] != p.clump[j]);
   };
-#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 4096)
-  for (std::int32_t i = 0; i < n; ++i)
-    for_each_candidate(p, grid, cell_start, i, [&](std::int32_t j) { count[i] += close(i, j); });
+  // One pass over the candidates: each of `threads` contiguous ranges of particles collects
+  // its partners in order, then the ranges are joined (the same list as two passes, for half
+  // the distance checks).
+  std::vector<std::vector<std::int32_t>> found(threads);
+  auto first_of = [&](int t) { return std::int32_t(std::int64_t(n) * t / threads); };
+#pragma omp parallel num_threads(threads) if (n >= 4096)
+  {
+    const int team = omp_get_num_threads(), me = omp_get_thread_num();
+    for (int t = me; t < threads; t += team) {
+      std::vector<std::int32_t>& buf = found[t];
+      for (std::int32_t i = first_of(t); i < first_of(t + 1); ++i) {
+        const std::size_t before = buf.size();
+        for_each_candidate(p, grid, cell_start, i, [&](std::int32_t j) {
+          if (close(i, j)) buf.push_back(j);
+        });
+        count[i] = std::int32_t(buf.size() - before);
+      }
+    }
+  }
   offset.assign(n + 1, 0);
   for (std::int32_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i];
   partner.resize(offset[n]);
-#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 4096)
-  for (std::int32_t i = 0; i < n; ++i) {
-    std::int64_t k = offset[i];
-    for_each_candidate(p, grid, cell_start, i, [&](std::int32_t j) {
-      if (close(i, j)) partner[k++] = j;
-    });
-  }
+  for (int t = 0; t < threads; ++t)
+    std::copy(found[t].begin(), found[t].end(), partner.begin() + offset[first_of(t)]);
   history.resize(partner.size());
   active.assign(partner.size(), 0);
 
