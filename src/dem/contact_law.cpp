@@ -33,7 +33,6 @@ PairCoefficients make_pair_coefficients(const Material& a, const Material& b,
     c.eepa_fast = unit.n_is_three_halves && (chi_power == 1.0 || chi_power == 2.0);
     c.eepa_k1 = unit.k1;
     c.eepa_lambda = unit.lambda_p;
-    c.eepa_one_minus_lambda = 1.0 - unit.lambda_p;
     c.eepa_pull = unit.pull_coeff;
     c.eepa_f0 = unit.f0;
     c.eepa_chi_power = chi_power;
@@ -91,16 +90,25 @@ __attribute__((always_inline)) inline void tangential_and_rolling(double frictio
   b.rz[m] = rz;
 }
 
-void hertz_mindlin(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
-  const int count = b.count;
-  for (int m = 0; m < count; ++m) {
+// The pair constants both models use (damping, tangential damping ratio, friction, rolling
+// friction) into the batch's arrays, so that the law loops read them unit-stride.
+void gather_common(const std::vector<PairCoefficients>& table, ContactBatch& b) {
+  for (int m = 0; m < b.count; ++m) {
     const PairCoefficients& c = table[b.pair[m]];
-    b.youngs[m] = c.youngs_eff;
-    b.shear[m] = c.shear_eff;
     b.damping[m] = c.damping;
     b.ratio[m] = c.shear_ratio;
     b.friction[m] = c.friction;
     b.rolling[m] = c.rolling;
+  }
+}
+
+void hertz_mindlin(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
+  const int count = b.count;
+  gather_common(table, b);
+  for (int m = 0; m < count; ++m) {
+    const PairCoefficients& c = table[b.pair[m]];
+    b.youngs[m] = c.youngs_eff;
+    b.shear[m] = c.shear_eff;
   }
   for (int m = 0; m < count; ++m) {
     const double delta = b.delta[m];
@@ -136,15 +144,11 @@ void eepa_general(const std::vector<PairCoefficients>& table, double dt, Contact
 // n = 3/2 and chi = n or 2n: the same law branch free, sqrt only (contact_law.hpp).
 void eepa_fast(const std::vector<PairCoefficients>& table, double dt, ContactBatch& b) {
   const int count = b.count;
+  gather_common(table, b);
   for (int m = 0; m < count; ++m) {
     const PairCoefficients& c = table[b.pair[m]];
     b.youngs[m] = c.eepa_k1;
-    b.damping[m] = c.damping;
-    b.ratio[m] = c.shear_ratio;
-    b.friction[m] = c.friction;
-    b.rolling[m] = c.rolling;
     b.e_lambda[m] = c.eepa_lambda;
-    b.e_oml[m] = c.eepa_one_minus_lambda;
     b.e_pull[m] = c.eepa_pull;
     b.e_f0[m] = c.eepa_f0;
     b.e_square[m] = c.eepa_chi_power == 2.0;
@@ -154,7 +158,7 @@ void eepa_fast(const std::vector<PairCoefficients>& table, double dt, ContactBat
   for (int m = 0; m < count; ++m) {
     const double delta = b.delta[m], dm_in = b.delta_max[m];
     const double sr = std::sqrt(b.r_eff[m]);
-    const double k1 = b.youngs[m] * sr, k2 = k1 / b.e_oml[m], pull = b.e_pull[m] * sr;
+    const double k1 = b.youngs[m] * sr, k2 = k1 / (1.0 - b.e_lambda[m]), pull = b.e_pull[m] * sr;
     const double f0 = b.e_f0[m];
     const double sd = std::sqrt(delta), dn = delta * sd;
     // Branch free: every lane computes every value and the results are selected (nested

@@ -290,16 +290,10 @@ void Simulation::rebuild() {
   neighbors_.take_history(old_neighbors, new_to_old, settings_.threads);
   old_neighbors = NeighborList{};
 
-  WallContactList old_walls = std::move(walls_);
-  walls_ = WallContactList{};
-  walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, 0.0, neighbors_.range);
-  walls_.take_history(old_walls, new_to_old);
-  wall_scratch_.resize(settings_.threads * walls_.max_candidates);
+  build_wall_list(0.0, new_to_old);
 
   position_at_build_ = particles_.position;
-  wall_build_drift_ = 0.0;
   parallel_ = settings_.threads > 1 && particles_.size() >= settings_.parallel_min_particles;
-  mark_wall_build(0.0);
   ++builds_;
   needs_build_ = false;
 }
@@ -321,16 +315,20 @@ void Simulation::mark_wall_build(double drift) {
   }
 }
 
-void Simulation::rebuild_walls(double drift) {
+void Simulation::build_wall_list(double drift, const std::vector<std::int32_t>& new_to_old) {
   WallContactList old_walls = std::move(walls_);
   walls_ = WallContactList{};
   walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, drift, neighbors_.range);
-  std::vector<std::int32_t> same(particles_.size());
-  for (std::size_t i = 0; i < same.size(); ++i) same[i] = std::int32_t(i);
-  walls_.take_history(old_walls, same);
+  walls_.take_history(old_walls, new_to_old);
   wall_scratch_.resize(settings_.threads * walls_.max_candidates);
   mark_wall_build(drift);
   wall_build_drift_ = drift;
+}
+
+void Simulation::rebuild_walls(double drift) {
+  std::vector<std::int32_t> same(particles_.size());
+  for (std::size_t i = 0; i < same.size(); ++i) same[i] = std::int32_t(i);
+  build_wall_list(drift, same);
   ++wall_builds_;
 }
 

@@ -30,7 +30,7 @@ struct ContactBatch {
   alignas(64) double youngs[kCapacity], shear[kCapacity], damping[kCapacity];
   alignas(64) double ratio[kCapacity], friction[kCapacity], rolling[kCapacity];
   // EEPA fast-kernel constants (PairCoefficients::eepa_*) and tangential stiffness multiplier.
-  alignas(64) double e_lambda[kCapacity], e_oml[kCapacity], e_pull[kCapacity];
+  alignas(64) double e_lambda[kCapacity], e_pull[kCapacity];
   alignas(64) double e_f0[kCapacity], e_square[kCapacity], e_mult[kCapacity];
   // Bookkeeping for the gather and scatter stages.
   alignas(64) std::int32_t pair[kCapacity];               // material-pair index a * n + b

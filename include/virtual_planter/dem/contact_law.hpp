@@ -54,17 +54,16 @@ struct PairCoefficients {
   EepaParameters eepa;
   // EEPA with n = 3/2 and chi = n or 2n (eepa_fast): the per-pair factors of the per-contact
   // constants of eepa_normal_force.hpp, so that a contact needs sqrt(R*) and no pow or cbrt:
-  //   k1 = eepa_k1 sqrt(R*)   (eepa_k1 = (4/3) E*),   k2 = k1 / eepa_one_minus_lambda,
+  //   k1 = eepa_k1 sqrt(R*)   (eepa_k1 = (4/3) E*),   k2 = k1 / (1 - eepa_lambda),
   //   -f_min = eepa_pull sqrt(R*) sqrt(delta_max)   (eepa_pull = (3/2) pi dgamma lambda_p^(1/3)),
   // and on the adhesive branch k_adh delta^chi = (f0 - f_min) (delta^n / delta_min^n)^(chi/n)
   // with chi/n = eepa_chi_power (1 or 2).
   bool eepa_fast = false;
-  double eepa_k1 = 0.0;                // N/m^2
-  double eepa_one_minus_lambda = 1.0;  // 1 - lambda_p
-  double eepa_lambda = 0.0;            // lambda_p
-  double eepa_pull = 0.0;              // N/m
-  double eepa_f0 = 0.0;                // N
-  double eepa_chi_power = 1.0;         // chi / n
+  double eepa_k1 = 0.0;         // N/m^2
+  double eepa_lambda = 0.0;     // lambda_p
+  double eepa_pull = 0.0;       // N/m
+  double eepa_f0 = 0.0;         // N
+  double eepa_chi_power = 1.0;  // chi / n
 };
 
 PairCoefficients make_pair_coefficients(const Material& a, const Material& b,

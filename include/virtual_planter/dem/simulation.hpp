@@ -128,8 +128,10 @@ class Simulation {
   // The wall contact candidates only (particles kept in place, `drift` m from their positions
   // at the last rebuild), when the walls have moved but the particles have not.
   void rebuild_walls(double drift);
-  // After a (wall) build, the particles `drift` m from the grid's positions: each body's
-  // vertices and slack (mesh_body.hpp) as of now.
+  // The wall contact list anew, the particles `drift` m from the grid's positions and at slots
+  // new_to_old of the previous list (its histories are carried over); then mark_wall_build.
+  void build_wall_list(double drift, const std::vector<std::int32_t>& new_to_old);
+  // After a wall list build: each body's vertices and slack (mesh_body.hpp) as of now.
   void mark_wall_build(double drift);
   // Contact forces into the (zeroed) force and torque arrays; with `accumulate` (a real step,
   // not the initial evaluation) the wall impulses of one step are added to the bodies' windows.
