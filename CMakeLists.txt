@@ -82,10 +82,11 @@ add_library(vp_mbd
   src/mbd/multibody.cpp
   src/mbd/multibody_settings.cpp
   src/mbd/seed_meter.cpp
-  src/mbd/urdf_collisions.cpp)
+  src/mbd/urdf_collisions.cpp
+  src/mbd/urdf_parse.cpp)
 # Bullet stays private: the public headers of the layer do not include it.
 target_link_libraries(vp_mbd PUBLIC vp_config Eigen3::Eigen PRIVATE PkgConfig::BULLET
-  ${urdfdom_LIBRARIES})
+  ${urdfdom_LIBRARIES} console_bridge)
 target_include_directories(vp_mbd PRIVATE ${urdfdom_INCLUDE_DIRS})
 # GCC 12 reports its own AVX-512 intrinsics (inlined from Eigen) as maybe-uninitialized here.
 target_compile_options(vp_mbd PRIVATE -Wno-maybe-uninitialized)

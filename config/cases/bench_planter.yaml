@@ -23,7 +23,7 @@ mbd:
   drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
   contact_bodies: [furrower, left_disc, right_disc, press_wheel]
   initial_joints:
-    - {joint: traction_x, position: 0.37, velocity: 1.11}   # m, m/s (bare numbers)
+    - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
 dem:
   materials: package://virtual_planter/config/materials.yaml
   time_step: 2e-5 s

@@ -46,8 +46,14 @@ MbdCase load_mbd(const ConfigNode& n) {
     for (const ConfigNode& j : n.children("initial_joints")) {
       InitialJoint ij;
       ij.joint = j.get_string("joint");
-      ij.position = j.get_number("position", Range::closed(-1e3, 1e3));
-      ij.velocity = j.has("velocity") ? j.get_number("velocity", Range::closed(-1e3, 1e3)) : 0.0;
+      ij.position = mbd::read_joint_quantity(
+          j, {"position", Dimension::kAngle, Dimension::kLength, Range::closed(-1e3, 1e3)},
+          ij.units);
+      if (j.has("velocity"))
+        ij.velocity = mbd::read_joint_quantity(j,
+                                               {"velocity", Dimension::kAngularVelocity,
+                                                Dimension::kVelocity, Range::closed(-1e3, 1e3)},
+                                               ij.units);
       c.initial_joints.push_back(ij);
     }
   }

@@ -8,6 +8,7 @@
 #include "virtual_planter/coupling/coupling_error.hpp"
 #include "virtual_planter/dem/material_config.hpp"
 #include "virtual_planter/dem/particle_factory.hpp"
+#include "virtual_planter/dem/rayleigh_time_step.hpp"
 #include "virtual_planter/dem/soil_bed.hpp"
 #include "virtual_planter/sowing/part_meshes.hpp"
 
@@ -94,6 +95,27 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
   const dem::MaterialTable& materials = materials_;
   const std::string& file = c.dem.materials_file;
   soil_ = material_index(materials, c.dem.bed_material, file, "dem.bed.material");
+  if (!c.dem.seeds_file.empty()) {
+    templates_ = sowing::load_seed_templates_file(c.dem.seeds_file);
+    std::vector<double> radius;
+    std::vector<std::int32_t> material;
+    for (const auto& t : templates_) {
+      template_material_.push_back(material_index(materials, t.material, file, c.dem.seeds_file));
+      for (double r : t.clump.radii) {
+        radius.push_back(r);
+        material.push_back(template_material_.back());
+      }
+    }
+    // Every sphere of every shape the meter may release limits the step: checked here, before
+    // the bed is made, not at the first release minutes into the run.
+    const dem::SimulationSettings& s = sim_.settings();
+    const dem::RayleighLimit limit = dem::rayleigh_limit(radius, material, materials);
+    if (!s.allow_large_time_step && s.time_step > s.max_rayleigh_fraction * limit.time_step)
+      throw CouplingError("dem.time_step: seeds of " + c.dem.seeds_file + ": " +
+                          dem::rayleigh_limit_exceeded(
+                              s.time_step, s.max_rayleigh_fraction, limit.time_step,
+                              materials.material(material[limit.index]).name, radius[limit.index]));
+  }
   dem::BedParameters bed = c.dem.bed;
   bed.material = soil_;
   const dem::SoilBed soil = dem::cached_bed(c.dem.cache_dir, materials, bed, progress);
@@ -105,11 +127,6 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
     const int mat = material_index(materials, b.material, file, "dem.bodies (" + b.link + ")");
     names_.push_back(b.link);
     bodies_.push_back(sim_.add_mesh_body(b.link, link_mesh(shapes, b.link), mat));
-  }
-  if (!c.dem.seeds_file.empty()) {
-    templates_ = sowing::load_seed_templates_file(c.dem.seeds_file);
-    for (const auto& t : templates_)
-      template_material_.push_back(material_index(materials, t.material, file, c.dem.seeds_file));
   }
 }
 

@@ -21,6 +21,13 @@ MbdSide::MbdSide(const CoupledCase& c, const std::string& urdf_xml, const std::s
     links_.push_back(multibody_.link_index(name));
   }
   for (const InitialJoint& j : c.mbd.initial_joints) {
+    const bool prismatic = multibody_.is_prismatic(j.joint);
+    if ((prismatic && j.units == mbd::JointUnits::kAngular) ||
+        (!prismatic && j.units == mbd::JointUnits::kLinear))
+      throw CouplingError(origin + ": mbd.initial_joints: joint '" + j.joint + "' is " +
+                          (prismatic ? "prismatic (m, mm, m/s)" : "revolute (rad, deg, rad/s)") +
+                          " but its position or velocity is given in " +
+                          (prismatic ? "angular" : "linear") + " units");
     multibody_.set_joint_position(j.joint, j.position);
     multibody_.set_joint_velocity(j.joint, j.velocity);
   }

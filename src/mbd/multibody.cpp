@@ -1,11 +1,11 @@
 #include "virtual_planter/mbd/multibody.hpp"
 
-#include "virtual_planter/mbd/urdf_collisions.hpp"
+#include "urdf_parse.hpp"
 #include "urdf_pose.hpp"
+#include "virtual_planter/mbd/urdf_collisions.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLink.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -62,7 +62,6 @@ Eigen::Vector3d to_eigen(const btVector3& v) {
 Eigen::Matrix3d to_eigen(const btQuaternion& q) {
   return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
 }
-
 
 std::string quote(const std::string& s) {
   return "'" + s + "'";
@@ -358,8 +357,8 @@ void Multibody::Impl::setup_terms() {
     const int i = movable_link(sp.joint);
     const LinkInfo& L = links[i];
     const bool prismatic = L.kind == JointKind::kPrismatic;
-    if ((prismatic && sp.units == SpringUnits::kAngular) ||
-        (!prismatic && sp.units == SpringUnits::kLinear))
+    if ((prismatic && sp.units == JointUnits::kAngular) ||
+        (!prismatic && sp.units == JointUnits::kLinear))
       throw MbdError(
           origin + ": spring on joint " + quote(sp.joint) + ": given in " +
           (prismatic ? "angular" : "linear") + " units but the joint is " +
@@ -500,13 +499,7 @@ Multibody::Multibody(const std::string& urdf_xml, const std::string& origin,
   impl_->origin = origin;
   impl_->settings = settings;
   impl_->validate_settings();
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(urdf_xml);
-  } catch (const std::exception& e) {
-    throw MbdError(origin + ": malformed URDF: " + e.what());
-  }
-  if (!model) throw MbdError(origin + ": malformed URDF (urdfdom could not parse it)");
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf(urdf_xml, origin);
   impl_->build(*model, mesh_root);
   impl_->setup_bullet();
   impl_->setup_terms();
@@ -629,6 +622,10 @@ void Multibody::set_joint_position(const std::string& joint, double q) {
     throw MbdError(impl_->origin + ": joint " + quote(joint) + ": position must be finite");
   impl_->body->setJointPos(i - 1, q);
   impl_->update_kinematics();
+}
+
+bool Multibody::is_prismatic(const std::string& joint) const {
+  return impl_->links[impl_->movable_link(joint)].kind == JointKind::kPrismatic;
 }
 
 void Multibody::set_joint_velocity(const std::string& joint, double qdot) {

@@ -10,20 +10,8 @@ using config::ConfigNode;
 using config::Dimension;
 using config::Range;
 
-namespace {
-
-// Dimension pair of one spring key: angular (revolute) and linear (prismatic).
-struct KeyDimensions {
-  const char* key;
-  Dimension angular;
-  Dimension linear;
-  Range range;
-};
-
-// Reads `key` in whichever family its unit belongs to; bare numbers fit both. Range checking
-// happens after the family is known, so a range error names the right unit.
-double read_either(const ConfigNode& n, const KeyDimensions& k, SpringUnits& units) {
-  SpringUnits found = SpringUnits::kUnspecified;
+double read_joint_quantity(const ConfigNode& n, const JointQuantity& k, JointUnits& units) {
+  JointUnits found = JointUnits::kUnspecified;
   bool angular_ok = true, linear_ok = true;
   try {
     n.get_quantity(k.key, k.angular, Range::any());
@@ -47,16 +35,18 @@ double read_either(const ConfigNode& n, const KeyDimensions& k, SpringUnits& uni
       throw ConfigError(std::string(e.what()) + " (or for a prismatic joint: " + units + ")");
     }
   }
-  if (angular_ok && !linear_ok) found = SpringUnits::kAngular;
-  if (linear_ok && !angular_ok) found = SpringUnits::kLinear;
-  if (found != SpringUnits::kUnspecified) {
-    if (units != SpringUnits::kUnspecified && units != found)
-      throw n.error(k.key, "mixes angular and linear units within one spring; use one family");
+  if (angular_ok && !linear_ok) found = JointUnits::kAngular;
+  if (linear_ok && !angular_ok) found = JointUnits::kLinear;
+  if (found != JointUnits::kUnspecified) {
+    if (units != JointUnits::kUnspecified && units != found)
+      throw n.error(k.key, "mixes angular and linear units within one joint; use one family");
     units = found;
   }
-  const Dimension dim = found == SpringUnits::kLinear ? k.linear : k.angular;
+  const Dimension dim = found == JointUnits::kLinear ? k.linear : k.angular;
   return n.get_quantity(k.key, dim, k.range);
 }
+
+namespace {
 
 JointSpring read_spring(const ConfigNode& entry) {
   JointSpring s;
@@ -65,18 +55,20 @@ JointSpring read_spring(const ConfigNode& entry) {
   const ConfigNode n = entry.child("spring");
   const double inf = std::numeric_limits<double>::infinity();
   const Range finite = Range::open(-inf, inf);
-  s.stiffness = read_either(
+  s.stiffness = read_joint_quantity(
       n,
       {"stiffness", Dimension::kTorsionalStiffness, Dimension::kStiffness, Range::closed(0, 1e12)},
       s.units);
   if (n.has("preload"))
-    s.preload = read_either(n, {"preload", Dimension::kTorque, Dimension::kForce, finite}, s.units);
+    s.preload =
+        read_joint_quantity(n, {"preload", Dimension::kTorque, Dimension::kForce, finite}, s.units);
   if (n.has("damping"))
-    s.damping = read_either(
+    s.damping = read_joint_quantity(
         n, {"damping", Dimension::kTorsionalDamping, Dimension::kDamping, Range::closed(0, 1e9)},
         s.units);
   if (n.has("rest"))
-    s.rest = read_either(n, {"rest", Dimension::kAngle, Dimension::kLength, finite}, s.units);
+    s.rest =
+        read_joint_quantity(n, {"rest", Dimension::kAngle, Dimension::kLength, finite}, s.units);
   return s;
 }
 

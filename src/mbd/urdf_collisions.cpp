@@ -1,7 +1,6 @@
 #include "virtual_planter/mbd/urdf_collisions.hpp"
 
-#include <urdf_parser/urdf_parser.h>
-
+#include "urdf_parse.hpp"
 #include "urdf_pose.hpp"
 #include "virtual_planter/mbd/mbd_error.hpp"
 
@@ -12,7 +11,6 @@ namespace {
 std::string quote(const std::string& s) {
   return "'" + s + "'";
 }
-
 
 CollisionShape shape_of(const std::string& origin, const std::string& link, const urdf::Geometry& g,
                         const std::string& mesh_root) {
@@ -57,13 +55,7 @@ std::string resolve_mesh(const std::string& origin, const std::string& link,
 
 std::vector<CollisionShape> collision_shapes(const std::string& urdf_xml, const std::string& origin,
                                              const std::string& mesh_root) {
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(urdf_xml);
-  } catch (const std::exception& e) {
-    throw MbdError(origin + ": malformed URDF: " + e.what());
-  }
-  if (!model) throw MbdError(origin + ": malformed URDF (urdfdom could not parse it)");
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf(urdf_xml, origin);
   std::vector<CollisionShape> out;
   // urdfdom keeps links in a map: name order, so the result does not depend on the file's order.
   for (const auto& [name, link] : model->links_) {

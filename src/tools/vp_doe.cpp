@@ -3,7 +3,7 @@
 //   vp_doe design ccd --factors N --type rotatable|face-centered [--center N] [--ranges ...]
 //          --output FILE.csv
 //   vp_doe analyze --data FILE.csv --response NAME --model linear|interaction|quadratic
-//          [--factors X1,X2,...]
+//          [--factors X1,X2,...]   (default: X1 ... Xk, all of them; a gap is an error)
 //   vp_doe optimize --data FILE.csv --response NAME --model M --target VALUE [--bound B]
 //          [--fix X3=0,...] [--ranges name:low:high,...] [--factors X1,X2,...]
 // analyze prints the ANOVA of response_surface.hpp as JSON; optimize fits the same model and
@@ -199,6 +199,20 @@ ResponseSurface fit_from_options(const Options& o, const std::string& command) {
       if (is_default_factor(h) && h != response) factors.push_back(h);
     if (factors.empty())
       throw std::runtime_error(data + ": no factor columns named X<number>; give --factors");
+    // The default factors are X1 ... Xk as vp_doe design writes them: a missing one (a column
+    // deleted or renamed) would silently fit the others.
+    std::set<long> numbers;
+    std::string found;
+    for (const std::string& f : factors) {
+      numbers.insert(std::strtol(f.c_str() + 1, nullptr, 10));
+      found += (found.empty() ? "" : ", ") + f;
+    }
+    for (long k = 1; k <= *numbers.rbegin(); ++k)
+      if (!numbers.count(k))
+        throw std::runtime_error(
+            data + ": factor column 'X" + std::to_string(k) + "' is missing (found " + found +
+            "; the default factors are X1 to X" + std::to_string(*numbers.rbegin()) +
+            "); give --factors to fit a subset");
   }
   for (const std::string& f : factors)
     if (f == response)

@@ -64,6 +64,19 @@ TEST(VpDoeCli, BadInputExitsOneNamingTheProblem) {
   r = run("analyze --data " + csv + " --response y --model cubic");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("linear"), std::string::npos) << r.output;
+  // A factor column of the design deleted from the data: refused, not fitted without it.
+  const std::string gap =
+      write("gap.csv", "X1,X2,X4,y\n-1,-1,1,3\n1,-1,-1,4\n-1,1,-1,5\n1,1,1,7\n");
+  r = run("analyze --data " + gap + " --response y --model linear");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("factor column 'X3' is missing (found X1, X2, X4"), std::string::npos)
+      << r.output;
+  r = run("analyze --data " + gap + " --response y --model linear --factors X1,X2,X4");
+  EXPECT_EQ(r.status, 0) << r.output;
+  fs::remove(gap);
+  r = run("analyze --data " + csv + " --response y --model cubic");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("linear"), std::string::npos) << r.output;
   fs::remove(csv);
 }
 

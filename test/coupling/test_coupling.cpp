@@ -225,7 +225,7 @@ TEST_F(Sides, DemStepDividesTheMbdStepExactly) {
 }
 
 TEST_F(Sides, ReleasedSeedsEnterTheBinAndAreReported) {
-  make(replaced(replaced(plate_yaml(), "time_step: 4e-5 s", "time_step: 5e-6 s"),
+  make(replaced(replaced(plate_yaml(), "time_step: 4e-5 s", "time_step: 4e-6 s"),
                 "  bodies: [{link: plate, material: steel}]",
                 "  bodies: [{link: plate, material: steel}]\n"
                 "  seeds: package://virtual_planter/config/seeds.yaml"));
@@ -294,6 +294,61 @@ TEST(MbdSideMeter, ReleasesOneSeedPerSpacingOfTravelFromTheReleasePoint) {
                                  "", ""));
             }).find("needs a drive"),
             std::string::npos);
+}
+
+// initial_joints take units of the joint's kind (as the case header documents): lengths and
+// speeds for prismatic joints, angles and angular speeds for revolute ones; bare numbers are SI.
+TEST(MbdSideInitialJoints, TakeUnitsOfTheJointKind) {
+  const std::string yaml = read_text(kRoot + "/config/cases/towed_wheel.yaml");
+  auto with_joints = [&](const std::string& joints) {
+    return case_from(replaced(yaml, "  contact_bodies: [wheel]",
+                              "  contact_bodies: [wheel]\n  initial_joints:\n" + joints));
+  };
+  const CoupledCase c = with_joints(
+      "    - {joint: lift, position: 2 mm, velocity: -5 mm/s}\n"
+      "    - {joint: wheel_axle, position: 90 deg, velocity: 3}\n");
+  ASSERT_EQ(c.mbd.initial_joints.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.mbd.initial_joints[0].position, 0.002);
+  EXPECT_DOUBLE_EQ(c.mbd.initial_joints[0].velocity, -0.005);
+  EXPECT_DOUBLE_EQ(c.mbd.initial_joints[1].position, M_PI / 2);
+  const std::string urdf = read_text(c.urdf_file);
+  const vp::coupling::MbdSide mbd(c, urdf, "wheel.urdf", kRoot);
+  EXPECT_NEAR(mbd.multibody().joint_state("lift").position, 0.002, 1e-12);
+  EXPECT_NEAR(mbd.multibody().joint_state("lift").velocity, -0.005, 1e-12);
+  EXPECT_NEAR(mbd.multibody().joint_state("wheel_axle").position, M_PI / 2, 1e-12);
+  EXPECT_NEAR(mbd.multibody().joint_state("wheel_axle").velocity, 3.0, 1e-12);
+  const std::string wrong = error_of([&] {
+    vp::coupling::MbdSide(with_joints("    - {joint: lift, position: 5 deg}\n"), urdf, "wheel.urdf",
+                          kRoot);
+  });
+  EXPECT_NE(wrong.find("joint 'lift' is prismatic"), std::string::npos) << wrong;
+  EXPECT_NE(error_of([&] {
+              with_joints("    - {joint: lift, position: 2 mm, velocity: 1 rad/s}\n");
+            }).find("mixes angular and linear units"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              with_joints("    - {joint: lift, position: 2 kg}\n");
+            }).find("initial_joints[0].position"),
+            std::string::npos);
+}
+
+// The seeds' Rayleigh limit is checked when the DEM side is built, for every shape of the seeds
+// file, before the bed is made: not at the first release, minutes into the run.
+TEST(DemSideSeeds, RefusesATimeStepTooLargeForTheSeedsAtStart) {
+  const CoupledCase c =
+      case_from(replaced(plate_yaml(), "  bodies: [{link: plate, material: steel}]",
+                         "  bodies: [{link: plate, material: steel}]\n"
+                         "  seeds: package://virtual_planter/config/seeds.yaml"));
+  const std::string urdf = read_text(c.urdf_file);
+  const std::string e = error_of([&] {
+    vp::coupling::DemSide(c, vp::mbd::collision_shapes(urdf, "plate.urdf", kRoot),
+                          [](const std::string& line) { ADD_FAILURE() << "bed made: " << line; });
+  });
+  EXPECT_NE(e.find("dem.time_step: seeds of " + kRoot + "/config/seeds.yaml"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("time step 4e-05 s exceeds 0.3 of the Rayleigh time step"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("of material 'maize'"), std::string::npos) << e;
 }
 
 TEST(ProgressLine, ShowsTimePercentRateAndEta) {

@@ -15,10 +15,10 @@
 #include "virtual_planter/mbd/multibody.hpp"
 
 using vp::mbd::JointSpring;
+using vp::mbd::JointUnits;
 using vp::mbd::MbdError;
 using vp::mbd::Multibody;
 using vp::mbd::MultibodySettings;
-using vp::mbd::SpringUnits;
 
 namespace {
 
@@ -151,7 +151,7 @@ TEST(Multibody, SpringPreloadedArmSettlesAtTheAnalyticAngle) {
             joint("arm_pivot", "revolute", "frame", "arm",
                   "<axis xyz='0 -1 0'/><limit lower='-1.5' upper='1.5' effort='0' velocity='0'/>"));
   MultibodySettings s;
-  s.springs.push_back({"arm_pivot", k, preload, 3.0, 0.0, SpringUnits::kAngular});
+  s.springs.push_back({"arm_pivot", k, preload, 3.0, 0.0, JointUnits::kAngular});
   s.stops = {1e4, 10};
   Multibody mb(urdf, "arm.urdf", "", s);
   while (mb.time() < 8.0) mb.step();
@@ -301,7 +301,7 @@ TEST(Multibody, DriveHoldsItsSpeedAgainstAResistingForce) {
                   "<origin xyz='0 0 0.5'/><axis xyz='0 1 0'/>"
                   "<limit lower='-1' upper='1' effort='0' velocity='0'/>"));
   MultibodySettings s;
-  s.springs.push_back({"arm_pivot", 500, 0, 50, 0, SpringUnits::kUnspecified});
+  s.springs.push_back({"arm_pivot", 500, 0, 50, 0, JointUnits::kUnspecified});
   s.stops = {1e5, 100};
   s.drive = vp::mbd::DriveProfile{"traction", 1.11, 0.2};
   Multibody mb(urdf, "cart.urdf", "", s);
@@ -438,6 +438,13 @@ TEST(Multibody, BadInputNamesTheItem) {
   };
   contains(error_of("<robot name='x'><link name='a'>"), "malformed URDF");
   contains(error_of("<robot name='x'><link name='a'>"), "test.urdf");
+  // urdfdom's own reasons are in the message, not only in its log.
+  contains(error_of("<robot name='x'><link name='a'>"),
+           "malformed URDF: Error reading Element value");
+  contains(error_of("<robot><link name='a'/></robot>"),
+           "malformed URDF: No name given for the robot.");
+  contains(error_of(robot(link("a") + joint("j", "continuous", "a", "b", ""))),
+           "Failed to build tree: child link [b] of joint [j] not found");
   {
     const std::string e = error_of(arm(arm_inertial, "floating"));
     contains(e, "'pivot'");
@@ -463,14 +470,14 @@ TEST(Multibody, BadInputNamesTheItem) {
   contains(error_of(arm("")), "has no <inertial>");
   {
     MultibodySettings s;
-    s.springs.push_back({"pivto", 1, 0, 0, 0, SpringUnits::kUnspecified});
+    s.springs.push_back({"pivto", 1, 0, 0, 0, JointUnits::kUnspecified});
     const std::string e = error_of(arm(arm_inertial), s);
     contains(e, "'pivto'");
     contains(e, "movable joints: pivot");
   }
   {
     MultibodySettings s;
-    s.springs.push_back({"pivot", 1, 0, 0, 0, SpringUnits::kLinear});
+    s.springs.push_back({"pivot", 1, 0, 0, 0, JointUnits::kLinear});
     contains(error_of(arm(arm_inertial), s), "given in linear units");
   }
   {
@@ -492,7 +499,7 @@ TEST(Multibody, BadInputNamesTheItem) {
   }
   {
     MultibodySettings s;
-    s.springs.push_back({"pivot", -5, 0, 0, 0, SpringUnits::kUnspecified});
+    s.springs.push_back({"pivot", -5, 0, 0, 0, JointUnits::kUnspecified});
     contains(error_of(arm(arm_inertial), s), "stiffness -5");
   }
   Multibody mb(arm(arm_inertial), "ok.urdf", "", MultibodySettings{});

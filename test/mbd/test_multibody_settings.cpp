@@ -9,10 +9,10 @@
 
 using vp::config::ConfigError;
 using vp::config::ConfigNode;
+using vp::mbd::JointUnits;
 using vp::mbd::load_multibody_settings;
 using vp::mbd::MbdError;
 using vp::mbd::MultibodySettings;
-using vp::mbd::SpringUnits;
 
 namespace {
 
@@ -60,15 +60,15 @@ TEST(MultibodySettings, FullFileReadsInSi) {
   EXPECT_DOUBLE_EQ(s.springs[0].preload, 12);
   EXPECT_DOUBLE_EQ(s.springs[0].damping, 2);
   EXPECT_DOUBLE_EQ(s.springs[0].rest, 10 * M_PI / 180);
-  EXPECT_EQ(s.springs[0].units, SpringUnits::kAngular);
+  EXPECT_EQ(s.springs[0].units, JointUnits::kAngular);
   EXPECT_DOUBLE_EQ(s.springs[1].stiffness, 2000);
   EXPECT_DOUBLE_EQ(s.springs[1].preload, 50);
   EXPECT_DOUBLE_EQ(s.springs[1].damping, 30);
   EXPECT_DOUBLE_EQ(s.springs[1].rest, 0.01);
-  EXPECT_EQ(s.springs[1].units, SpringUnits::kLinear);
+  EXPECT_EQ(s.springs[1].units, JointUnits::kLinear);
   EXPECT_DOUBLE_EQ(s.springs[2].stiffness, 5);
   EXPECT_EQ(s.springs[2].preload, 0);  // optional keys default to 0
-  EXPECT_EQ(s.springs[2].units, SpringUnits::kUnspecified);
+  EXPECT_EQ(s.springs[2].units, JointUnits::kUnspecified);
   EXPECT_DOUBLE_EQ(s.stops.stiffness, 1e5);
   EXPECT_DOUBLE_EQ(s.stops.damping, 100);
   ASSERT_TRUE(s.drive.has_value());

@@ -9,7 +9,8 @@
 //     stops: {stiffness: 0, damping: 0}
 //     contact_bodies: [plate]               # links that touch the soil, each once
 //     initial_joints:                       # optional
-//       - {joint: slider, position: 2 mm, velocity: 0 m/s}
+//       - {joint: slider, position: 2 mm, velocity: 0 m/s}   # revolute: deg, rad, rad/s
+//                                           # (bare numbers: SI of the joint's kind)
 //     seed_meter:                           # optional; needs a drive (the ground speed)
 //       {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: carriage,
 //        release_point: [0, 0, -0.05],       # m, in the release link's frame
@@ -57,8 +58,9 @@ namespace vp::coupling {
 
 struct InitialJoint {
   std::string joint;
-  double position = 0.0;  // rad or m
-  double velocity = 0.0;  // rad/s or m/s
+  double position = 0.0;                                  // rad or m
+  double velocity = 0.0;                                  // rad/s or m/s
+  mbd::JointUnits units = mbd::JointUnits::kUnspecified;  // the family their units name
 };
 
 // The seed meter of mbd/seed_meter.hpp driven by the ground speed (the drive joint's velocity);

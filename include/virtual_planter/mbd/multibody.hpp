@@ -103,6 +103,8 @@ class Multibody {
 
   // Initial configuration (rad or m; velocity rad/s or m/s); MbdError for an unknown joint.
   void set_joint_position(const std::string& joint, double q);
+  // Whether a movable joint is prismatic (else revolute or continuous); MbdError when unknown.
+  bool is_prismatic(const std::string& joint) const;
   void set_joint_velocity(const std::string& joint, double qdot);
 
  private:

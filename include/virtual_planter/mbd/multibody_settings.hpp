@@ -33,8 +33,22 @@
 
 namespace vp::mbd {
 
-// Which joint family a spring's units were written for (bare numbers: unspecified).
-enum class SpringUnits { kUnspecified, kAngular, kLinear };
+// Which joint family a value's units were written for (bare numbers: unspecified).
+enum class JointUnits { kUnspecified, kAngular, kLinear };
+
+// One key whose dimension depends on the joint: angular (revolute) or linear (prismatic).
+struct JointQuantity {
+  const char* key;
+  config::Dimension angular;
+  config::Dimension linear;
+  config::Range range;
+};
+
+// Reads `q.key` of `n` in whichever family its unit belongs to (a bare number fits both and is
+// SI); range checking happens after the family is known, so a range error names the right unit.
+// `units` is set to the family found; a family other than one already in `units` is a
+// ConfigError ("mixes angular and linear units").
+double read_joint_quantity(const config::ConfigNode& n, const JointQuantity& q, JointUnits& units);
 
 struct JointSpring {
   std::string joint;
@@ -42,7 +56,7 @@ struct JointSpring {
   double preload = 0.0;    // P, N*m (prismatic N); the force at q = rest
   double damping = 0.0;    // c >= 0, N*m*s/rad (prismatic N*s/m)
   double rest = 0.0;       // q0, rad (prismatic m)
-  SpringUnits units = SpringUnits::kUnspecified;
+  JointUnits units = JointUnits::kUnspecified;
 };
 
 // Penalty end stops at every URDF <limit lower upper> of a revolute or prismatic joint.
