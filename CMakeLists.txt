@@ -17,7 +17,7 @@ if(VP_NATIVE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
-  rosgraph_msgs message_generation)
+  rosgraph_msgs diagnostic_msgs std_srvs message_generation)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -40,7 +40,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vp_config vp_dem vp_mbd vp_sowing vp_calib vp_coupling vp_ros
-  CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs rosgraph_msgs message_runtime)
+  CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
+  std_srvs message_runtime)
 
 # ---- core layers: no ROS headers below this line until the nodes section ----
 add_library(vp_config
@@ -149,6 +150,8 @@ target_link_libraries(vp_make_bed vp_sowing)
 add_executable(vp_couple src/tools/vp_couple.cpp)
 target_link_libraries(vp_couple vp_coupling)
 target_compile_definitions(vp_couple PRIVATE VP_PACKAGE_ROOT="${PROJECT_SOURCE_DIR}")
+add_executable(vp_resolve_case src/tools/vp_resolve_case.cpp)
+target_link_libraries(vp_resolve_case vp_coupling)
 add_executable(vp_doe src/tools/vp_doe.cpp)
 target_link_libraries(vp_doe vp_calib)
 add_executable(vp_virtual_test src/tools/vp_virtual_test.cpp)
@@ -157,13 +160,17 @@ add_executable(vp_dem_bench src/tools/vp_dem_bench.cpp)
 target_link_libraries(vp_dem_bench vp_dem)
 
 install(TARGETS vp_config vp_dem vp_mbd vp_sowing vp_calib vp_coupling vp_ros mbd_node dem_node
-  vp_couple vp_doe vp_virtual_test vp_check_config vp_dem_bench vp_make_bed
+  vp_couple vp_resolve_case vp_doe vp_virtual_test vp_check_config vp_dem_bench vp_make_bed
   vp_generate_planter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# vp_launch: on PATH once a workspace setup.bash is sourced (devel/bin, install/bin); vp_exec: the launch
+# files' way to run a program of the package (found as $(find virtual_planter)/scripts/vp_exec).
+catkin_install_python(PROGRAMS scripts/vp_launch DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(PROGRAMS scripts/vp_exec DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 # ---- tests: GoogleTest beside each layer, rostest under test/ros ----
 if(CATKIN_ENABLE_TESTING)
@@ -227,5 +234,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_coupled_run vp_ros gtest)
   add_rostest(test/ros/coupled_wheel.test DEPENDENCIES test_coupled_run)
   add_rostest(test/ros/node_failures.test)
-  add_dependencies(tests mbd_node dem_node test_coupled_run)
+  add_rostest(test/ros/launch_conventions.test DEPENDENCIES vp_resolve_case)
+  add_dependencies(tests mbd_node dem_node vp_resolve_case test_coupled_run)
 endif()

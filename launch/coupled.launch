@@ -1,25 +1,48 @@
 <!-- The coupled DEM-MBD run over topics: mbd_node (time, the multibody), dem_node (the soil bin),
      robot_state_publisher (joint_states -> /tf) and, with gui:=true, rviz.
-       roslaunch virtual_planter coupled.launch                       the towed-wheel case
-       roslaunch virtual_planter coupled.launch case:=plate_on_slider gui:=true
-     case: a file name in config/cases/ (without .yaml) whose URDF is urdf/cases/<case>.urdf, or
-     give case_file and urdf_file as paths. The run stops (and roslaunch with it) when
-     mbd_node ends; both nodes exit non-zero with a message if the other dies or goes silent. -->
+       vp_launch coupled.launch                  the towed-wheel case
+       vp_launch coupled.launch case:=bench_wheel duration:=0.2 gui:=true
+     vp_launch (scripts/vp_launch) exits with the run's status and keeps rviz open after the run;
+     plain `roslaunch virtual_planter coupled.launch ...` runs the same, but ends everything when
+     mbd_node or dem_node ends and always exits 0 (roslaunch's own rule).
+     Arguments (empty: the case file's value):
+       case       a case of config/cases/ (file name without .yaml); case_file:=PATH for another
+       speed      mbd.drive.speed, e.g. 1.11 or "1.11 m/s" (cases with a drive)
+       duration   simulated time, e.g. 0.2 or "200 ms"
+       output     the run's folder (default: output/coupled/<case> under the current directory)
+       cache      folder of the settled beds (default: output/beds under the current directory)
+       gui        true: rviz with rviz:=FILE (default config/rviz/<case>.rviz)
+     The case is checked first (vp_resolve_case: one line naming the file, key or argument)
+     and loaded into a cleared /coupling namespace, so no key of an earlier run on the same
+     master is left in it. -->
 <launch>
   <arg name="case" default="towed_wheel"/>
   <arg name="case_file" default="$(find virtual_planter)/config/cases/$(arg case).yaml"/>
-  <arg name="urdf_file" default="$(find virtual_planter)/urdf/cases/$(arg case).urdf"/>
+  <arg name="speed" default=""/>
+  <arg name="duration" default=""/>
+  <arg name="output" default="$(optenv PWD .)/output/coupled/$(arg case)"/>
+  <arg name="cache" default="$(optenv PWD .)/output/beds"/>
   <arg name="gui" default="false"/>
-  <arg name="output_dir" default="$(find virtual_planter)/output/coupled/$(arg case)"/>
+  <arg name="rviz" default="$(find virtual_planter)/config/rviz/$(arg case).rviz"/>
   <arg name="startup_timeout" default="600"/>
   <arg name="step_timeout" default="60"/>
 
   <param name="use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(arg urdf_file)"/>
-  <rosparam command="load" file="$(arg case_file)" ns="coupling"/>
+  <!-- Read by vp_launch for its last line. -->
+  <param name="/vp_run/output" value="$(arg output)"/>
+  <param name="robot_description"
+         command="$(find virtual_planter)/scripts/vp_exec vp_resolve_case $(arg case_file)
+                  --package-root $(find virtual_planter) --speed '$(arg speed)'
+                  --duration '$(arg duration)'"/>
+  <group ns="coupling" clear_params="true">
+    <rosparam command="load" file="$(arg case_file)"/>
+    <param if="$(eval speed != '')" name="mbd/drive/speed" value="$(arg speed)"/>
+    <param if="$(eval duration != '')" name="duration" value="$(arg duration)"/>
+    <param name="dem/cache" value="$(arg cache)"/>
+  </group>
 
   <node name="mbd_node" pkg="virtual_planter" type="mbd_node" output="screen" required="true">
-    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="output_dir" value="$(arg output)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
   </node>
@@ -28,6 +51,5 @@
     <param name="step_timeout" value="$(arg step_timeout)"/>
   </node>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
-  <node if="$(arg gui)" name="rviz" pkg="rviz" type="rviz"
-        args="-d $(find virtual_planter)/config/coupled.rviz"/>
+  <node if="$(arg gui)" name="rviz" pkg="rviz" type="rviz" args="-d $(arg rviz)"/>
 </launch>

@@ -30,7 +30,6 @@ dem:
   threads: 2
   skin: 1 mm
   domain_margin: 0.2 m
-  cache: package://virtual_planter/output/beds
   bed: {length: 0.65 m, width: 0.3 m, depth: 0.12 m, radius: 4 mm, radius_spread: 0.1,
         material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.05 m}
   bodies: [{link: furrower, material: steel}, {link: left_disc, material: steel},

@@ -15,7 +15,6 @@ dem:
   threads: 2
   skin: 1 mm
   domain_margin: 0.1 m
-  cache: package://virtual_planter/output/beds
   bed: {length: 0.45 m, width: 0.1 m, depth: 0.02 m, radius: 1.5 mm, radius_spread: 0.1,
         material: beads, seed: 1, settle_time: 0.25 s, relax_time: 0.05 s, wall_height: 0.03 m}
   bodies: [{link: wheel, material: steel}]

@@ -83,7 +83,9 @@ DemCase load_dem(const ConfigNode& n, const std::string& package_root,
   c.threads = int(n.get_int("threads", 1, 256));
   c.skin = n.get_quantity("skin", Dimension::kLength, Range::left_open(0.0, 0.1));
   c.domain_margin = n.get_quantity("domain_margin", Dimension::kLength, Range::closed(0.0, 100.0));
-  c.cache_dir = resolve_path(n, "cache", package_root, base_dir);
+  // Not in the package by default: an installed package's share folder is no place to write.
+  c.cache_dir = n.has("cache") ? resolve_path(n, "cache", package_root, base_dir)
+                               : (std::filesystem::current_path() / "output/beds").string();
   const ConfigNode b = n.child("bed");
   const Range size = Range::left_open(0.0, 100.0);
   c.bed.length = b.get_quantity("length", Dimension::kLength, size);

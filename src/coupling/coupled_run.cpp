@@ -21,18 +21,31 @@ void run_in_process(MbdSide& mbd, DemSide& dem, const StepCallback& on_step) {
   }
 }
 
-std::string progress_line(double sim_time, double end_time, double wall_seconds,
-                          std::int64_t particle_steps) {
-  const double frac = end_time > 0 ? sim_time / end_time : 1.0;
-  const double rtf = wall_seconds > 0 ? sim_time / wall_seconds : 0.0;
-  const double rate = wall_seconds > 0 ? double(particle_steps) / wall_seconds : 0.0;
-  const double eta = rtf > 0 ? std::max(0.0, end_time - sim_time) / rtf : 0.0;
+RunProgress run_progress(double sim_time, double end_time, double wall_seconds,
+                         std::int64_t particle_steps) {
+  RunProgress p;
+  p.sim_time = sim_time;
+  p.end_time = end_time;
+  p.fraction = end_time > 0 ? sim_time / end_time : 1.0;
+  p.real_time_factor = wall_seconds > 0 ? sim_time / wall_seconds : 0.0;
+  p.particle_steps_per_s = wall_seconds > 0 ? double(particle_steps) / wall_seconds : 0.0;
+  p.eta = p.real_time_factor > 0 ? std::max(0.0, end_time - sim_time) / p.real_time_factor : 0.0;
+  return p;
+}
+
+std::string progress_line(const RunProgress& p) {
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "t = %.3f / %.3f s (%.1f %%), real-time factor %.3g, %.3g particle-steps/s, "
                 "ETA %.0f s",
-                sim_time, end_time, 100.0 * frac, rtf, rate, eta);
+                p.sim_time, p.end_time, 100.0 * p.fraction, p.real_time_factor,
+                p.particle_steps_per_s, p.eta);
   return buf;
+}
+
+std::string progress_line(double sim_time, double end_time, double wall_seconds,
+                          std::int64_t particle_steps) {
+  return progress_line(run_progress(sim_time, end_time, wall_seconds, particle_steps));
 }
 
 CouplingRecord::CouplingRecord(const std::string& path) : path_(path), out_(path) {

@@ -3,13 +3,19 @@
 // files the URDF names) as the case in parameters says (node_params.hpp); for each step k waits
 // for coupling/body_states, moves the walls, integrates and publishes coupling/body_wrenches of
 // step k; publishes dem/seed_states and a decimated dem/soil_cloud (PointCloud2) at the case's
-// rates of sim time; on the console the DEM time step at start (coupled_case.hpp), progress
-// (sim time, percent, real-time factor, particle-steps/s, ETA) and at the end the lost particles
-// of the bed making and of the run (lost_particles.hpp; ROS_WARN when not zero). Exit 0 after the
-// last step, 1 with a message naming the topic or parameter on any error (a wrong step, a missing
-// body, a peer that is gone or silent).
+// rates of sim time, each contact body's wrench as geometry_msgs/WrenchStamped on
+// dem/wrench/<link> (in the link frame, conversions.hpp) at ~wrench_rate Hz of sim time (default
+// 200) and its status on /diagnostics (diagnostic_msgs: sim time, real-time factor,
+// particle-steps/s, ETA, spheres, lost particles, paused) once a second; on the console the DEM
+// time step at start (coupled_case.hpp), progress (sim time, percent, real-time factor,
+// particle-steps/s, ETA) and at the end the lost particles of the bed making and of the run
+// (lost_particles.hpp; ROS_WARN when not zero). Exit 0 after the last step, 1 with a message naming
+// the topic or parameter on any error (a wrong step, a missing body, a peer that is gone or
+// silent).
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
+
+#include <map>
 
 #include <cmath>
 #include <utility>
@@ -35,7 +41,18 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       nh.advertise<virtual_planter::BodyWrenches>("coupling/body_wrenches", 10, /*latch=*/true);
   ros::Publisher seeds_pub = nh.advertise<virtual_planter::SeedStates>("dem/seed_states", 10);
   ros::Publisher cloud_pub = nh.advertise<sensor_msgs::PointCloud2>("dem/soil_cloud", 2);
+  double wrench_rate = 200.0;
+  pnh.param("wrench_rate", wrench_rate, wrench_rate);
+  if (!(wrench_rate > 0 && wrench_rate <= 1e5))
+    throw vp::coupling::CouplingError(pnh.resolveName("wrench_rate") + " = " +
+                                      std::to_string(wrench_rate) + " Hz must be in (0, 1e5]");
+  std::map<std::string, ros::Publisher> wrench_stamped_pub;
+  for (const auto& b : c.dem.bodies)
+    wrench_stamped_pub[b.link] =
+        nh.advertise<geometry_msgs::WrenchStamped>("dem/wrench/" + b.link, 10);
+  ros::Publisher status_pub = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   vp::ros_io::Inbox<virtual_planter::BodyStates> states(nh, "coupling/body_states", "mbd_node");
+  states.follow_pause(nh, "coupling/paused");
   vp::coupling::DemSide dem(
       c, vp::mbd::collision_shapes(p.robot_description, "robot_description", p.package_root),
       [](const std::string& line) { ROS_INFO("dem_node: %s", line.c_str()); });
@@ -45,7 +62,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   states.wait_for_publisher(p.startup_timeout);
   cloud_pub.publish(vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), 0.0));
   const ros::WallTime start = ros::WallTime::now();
-  ros::WallTime last_report = start;
+  ros::WallTime last_report = start, last_status = start;
   double integrating = 0.0;  // s of wall time inside DemSide::advance
   for (std::int64_t k = 0; k < steps; ++k) {
     const auto msg = states.wait(k == 0 ? p.startup_timeout : p.step_timeout);
@@ -54,17 +71,31 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const vp::coupling::StepWrenches w = dem.advance(s);
     integrating += (ros::WallTime::now() - t0).toSec();
     wrench_pub.publish(vp::ros_io::to_msg(w));
+    if (due(s.time, w.end_time, wrench_rate))
+      for (std::size_t b = 0; b < w.bodies.size(); ++b)
+        wrench_stamped_pub[w.bodies[b].name].publish(
+            vp::ros_io::wrench_msg(w.bodies[b], s.bodies[b].orientation, s.time));
     if (due(s.time, w.end_time, c.dem.seed_state_rate))
       seeds_pub.publish(vp::ros_io::seeds_msg(dem.seeds(), w.end_time));
     if (due(s.time, w.end_time, c.dem.cloud_rate) && cloud_pub.getNumSubscribers() > 0)
       cloud_pub.publish(vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), w.end_time));
     const ros::WallTime now = ros::WallTime::now();
+    const vp::coupling::RunProgress progress = vp::coupling::run_progress(
+        w.end_time, c.duration, (now - start).toSec(), dem.particle_steps());
+    if ((now - last_status).toSec() >= 1.0 || k + 1 == steps) {
+      last_status = now;
+      const std::int64_t lost = dem.simulation().lost_particles();
+      status_pub.publish(
+          vp::ros_io::status_msg("virtual_planter: dem_node", progress,
+                                 lost > 0 ? vp::dem::lost_particles_line("coupled run", lost) : "",
+                                 {{"spheres", std::to_string(dem.simulation().particles().size())},
+                                  {"lost_particles", std::to_string(lost)},
+                                  {"paused", states.paused() ? "true" : "false"}},
+                                 w.end_time));
+    }
     if ((now - last_report).toSec() >= 2.0 || k + 1 == steps) {
       last_report = now;
-      ROS_INFO("dem_node: %s",
-               vp::coupling::progress_line(w.end_time, c.duration, (now - start).toSec(),
-                                           dem.particle_steps())
-                   .c_str());
+      ROS_INFO("dem_node: %s", vp::coupling::progress_line(progress).c_str());
     }
   }
   ROS_INFO("dem_node: done, %lld steps, %.3f s integrating of %.3f s",

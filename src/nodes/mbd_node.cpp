@@ -3,12 +3,19 @@
 // each step k publishes coupling/body_states, waits for coupling/body_wrenches of step k,
 // applies them and steps; publishes /clock (use_sim_time) and joint_states at ~frame_rate Hz
 // of sim time (default 200; robot_state_publisher turns joint_states into /tf) and at the end.
+// Services ~pause_physics and ~unpause_physics (std_srvs/Empty, as Gazebo's): the run holds
+// before its next step, /clock stops, and coupling/paused (std_msgs/Bool, latched) tells
+// dem_node, whose step timeout then does not run.
 // Writes <output_dir>/coupling.csv and <output_dir>/inputs/. Exit 0 at the end of the run, 1 with a
 // message naming the topic or parameter on any error (a wrong step, a missing body, a peer
 // that is gone or silent past ~step_timeout).
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
+#include <std_srvs/Empty.h>
+
+#include <atomic>
 
 #include <cmath>
 
@@ -48,6 +55,25 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ros::Publisher joints_pub = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
   vp::ros_io::Inbox<virtual_planter::BodyWrenches> wrenches(nh, "coupling/body_wrenches",
                                                             "dem_node");
+  ros::Publisher paused_pub = nh.advertise<std_msgs::Bool>("coupling/paused", 1, /*latch=*/true);
+  std::atomic<bool> paused{false};
+  auto set_paused = [&](bool value) {
+    return [&, value](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+      paused = value;
+      ROS_INFO("mbd_node: %s at t = %g s", value ? "paused" : "resumed", mbd.multibody().time());
+      return true;
+    };
+  };
+  ros::ServiceServer pause_srv =
+      pnh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>("pause_physics",
+                                                                                set_paused(true));
+  ros::ServiceServer unpause_srv =
+      pnh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>("unpause_physics",
+                                                                                set_paused(false));
+  ros::AsyncSpinner services(1);  // the services' queue; the coupling topics have their own
+  services.start();
+  std_msgs::Bool paused_msg;
+  paused_pub.publish(paused_msg);
   joints_pub.publish(joint_message(mbd.multibody()));
   ROS_INFO("mbd_node: %lld steps of %g s; waiting for dem_node (up to %g s)",
            static_cast<long long>(mbd.step_count()), mbd.multibody().time_step(),
@@ -57,6 +83,14 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const ros::WallTime start = ros::WallTime::now();
   std::int64_t frames = 0;
   while (!mbd.done()) {
+    if (paused) {
+      paused_msg.data = true;
+      paused_pub.publish(paused_msg);
+      while (paused && ros::ok()) ros::WallDuration(0.02).sleep();
+      if (!ros::ok()) throw vp::coupling::CouplingError("mbd_node: shut down while paused");
+      paused_msg.data = false;
+      paused_pub.publish(paused_msg);
+    }
     const vp::coupling::StepStates s = mbd.states();
     states_pub.publish(vp::ros_io::to_msg(s));
     const auto reply = wrenches.wait(s.step == 0 ? p.startup_timeout : p.step_timeout);

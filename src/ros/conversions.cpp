@@ -168,6 +168,49 @@ virtual_planter::SeedStates seeds_msg(const std::vector<coupling::SeedSnapshot>&
   return m;
 }
 
+geometry_msgs::WrenchStamped wrench_msg(const coupling::BodyWrenchData& w,
+                                        const Eigen::Quaterniond& link_to_world, double time) {
+  geometry_msgs::WrenchStamped m;
+  m.header = header(time);
+  m.header.frame_id = w.name;
+  const Eigen::Matrix3d to_link = link_to_world.toRotationMatrix().transpose();
+  m.wrench.force = vector_msg(to_link * w.force);
+  m.wrench.torque = vector_msg(to_link * w.torque);
+  return m;
+}
+
+diagnostic_msgs::DiagnosticArray status_msg(
+    const std::string& name, const coupling::RunProgress& p, const std::string& warning,
+    const std::vector<std::pair<std::string, std::string>>& extra, double time) {
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = name;
+  st.hardware_id = "virtual_planter";
+  st.level = warning.empty() ? diagnostic_msgs::DiagnosticStatus::OK
+                             : diagnostic_msgs::DiagnosticStatus::WARN;
+  st.message = warning.empty() ? "running" : warning;
+  auto add = [&](const std::string& key, const std::string& value) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key;
+    kv.value = value;
+    st.values.push_back(kv);
+  };
+  auto num = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return std::string(buf);
+  };
+  add("sim_time", num(p.sim_time));
+  add("end_time", num(p.end_time));
+  add("real_time_factor", num(p.real_time_factor));
+  add("particle_steps_per_s", num(p.particle_steps_per_s));
+  add("eta", num(p.eta));
+  for (const auto& [k, v] : extra) add(k, v);
+  diagnostic_msgs::DiagnosticArray a;
+  a.header = header(time);
+  a.status.push_back(st);
+  return a;
+}
+
 sensor_msgs::PointCloud2 cloud_msg(const std::vector<Eigen::Vector3f>& points, double time) {
   sensor_msgs::PointCloud2 m;
   m.header = header(time);

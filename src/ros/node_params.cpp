@@ -3,6 +3,7 @@
 #include <ros/package.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "virtual_planter/coupling/coupling_error.hpp"
 #include "virtual_planter/ros/conversions.hpp"
@@ -48,7 +49,10 @@ NodeParams load_node_params(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                                   "name=\"robot_description\" textfile=\"...\"/>");
   p.startup_timeout = positive_param(pnh, "startup_timeout", 600.0);
   p.step_timeout = positive_param(pnh, "step_timeout", 60.0);
-  pnh.param<std::string>("output_dir", p.output_dir, p.package_root + "/output/coupled");
+  // Never the package's own folder (read-only in an install space): the current directory,
+  // which is ROS_HOME for nodes that roslaunch starts.
+  pnh.param<std::string>("output_dir", p.output_dir,
+                         (std::filesystem::current_path() / "output/coupled").string());
   return p;
 }
 

@@ -3,7 +3,11 @@
 // (<output_dir>/coupling.csv: every step's body state and DEM wrench, 17 digits) and checks
 //   - PlateOnSlider: the plate comes to rest where the DEM force equals its weight (2 %), and
 //     the ROS run equals the in-process run of the same case byte for byte;
-//   - TowedWheel: the free wheel spins up to v/r (5 %) and sinks a non-zero, bounded depth.
+//   - TowedWheel: the free wheel spins up to v/r (5 %) and sinks a non-zero, bounded depth; its
+//     dem/wrench/wheel (geometry_msgs/WrenchStamped) is the record's world-frame wrench in the
+//     spinning wheel's own frame, and /diagnostics carries dem_node's progress.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/WrenchStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -15,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "virtual_planter/coupling/coupled_run.hpp"
@@ -75,6 +80,14 @@ class CoupledRun : public ::testing::Test {
         "dem/seed_states", 1000, [&](const virtual_planter::SeedStates::ConstPtr& m) {
           seed_stamps_.push_back(m->header.stamp.toSec());
         });
+    ros::Subscriber wrench_sub = nh.subscribe<geometry_msgs::WrenchStamped>(
+        "dem/wrench/" + params_->coupled.dem.bodies[0].link, 1000,
+        [&](const geometry_msgs::WrenchStamped::ConstPtr& m) { wrenches_.push_back(*m); });
+    ros::Subscriber status_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+          for (const auto& st : m->status)
+            if (st.name == "virtual_planter: dem_node") status_ = st;
+        });
     ros::Subscriber joints_sub = nh.subscribe<sensor_msgs::JointState>(
         "joint_states", 1000, [&](const sensor_msgs::JointState::ConstPtr& m) { joints_ = *m; });
     const double h = params_->coupled.mbd.settings.time_step;
@@ -84,6 +97,10 @@ class CoupledRun : public ::testing::Test {
       ros::WallDuration(0.05).sleep();
     }
     finished_ = last >= end - 0.5 * h;
+    for (int k = 0; k < 20; ++k) {  // the last messages after the last /clock
+      ros::spinOnce();
+      ros::WallDuration(0.05).sleep();
+    }
     rows_ = new std::vector<Row>(read_record(params_->output_dir + "/coupling.csv"));
   }
   static void TearDownTestSuite() {
@@ -109,6 +126,8 @@ class CoupledRun : public ::testing::Test {
   static sensor_msgs::PointCloud2 cloud_;
   static std::vector<double> seed_stamps_;
   static sensor_msgs::JointState joints_;
+  static std::vector<geometry_msgs::WrenchStamped> wrenches_;
+  static diagnostic_msgs::DiagnosticStatus status_;
 };
 
 vp::ros_io::NodeParams* CoupledRun::params_ = nullptr;
@@ -117,6 +136,8 @@ bool CoupledRun::finished_ = false;
 sensor_msgs::PointCloud2 CoupledRun::cloud_;
 std::vector<double> CoupledRun::seed_stamps_;
 sensor_msgs::JointState CoupledRun::joints_;
+std::vector<geometry_msgs::WrenchStamped> CoupledRun::wrenches_;
+diagnostic_msgs::DiagnosticStatus CoupledRun::status_;
 
 using PlateOnSlider = CoupledRun;
 using TowedWheel = CoupledRun;
@@ -207,6 +228,41 @@ TEST_F(TowedWheel, SpinsUpToVOverRAndSinksABoundedDepth) {
   EXPECT_LT(sinkage, 0.25 * r);
   std::cout << "towed wheel: omega " << mean(last, kWy) << " rad/s (v/r = " << v / r
             << "), sinkage " << sinkage * 1e3 << " mm\n";
+}
+
+TEST_F(TowedWheel, PublishesWrenchStampedInTheLinkFrameAndDiagnostics) {
+  ASSERT_TRUE(finished_);
+  // At 200 Hz of sim time over 0.7 s; each is the record's wrench at its stamp (the state's
+  // time t_k), rotated into the wheel's frame: f_link = R^T f_world.
+  ASSERT_GT(wrenches_.size(), 100u);
+  std::size_t checked = 0;
+  for (const auto& m : wrenches_) {
+    EXPECT_EQ(m.header.frame_id, "wheel");
+    for (const Row& r : *rows_) {
+      if (std::abs(r.time - m.header.stamp.toSec()) > 1e-7) continue;
+      const Eigen::Matrix3d to_link =
+          Eigen::Quaterniond(r.v[3], r.v[4], r.v[5], r.v[6]).toRotationMatrix().transpose();
+      const Eigen::Vector3d f = to_link * Eigen::Vector3d(r.v[13], r.v[14], r.v[15]);
+      const Eigen::Vector3d t = to_link * Eigen::Vector3d(r.v[16], r.v[17], r.v[18]);
+      const double tol = 1e-9 * (1.0 + f.norm() + t.norm());
+      EXPECT_NEAR(m.wrench.force.x, f.x(), tol);
+      EXPECT_NEAR(m.wrench.force.z, f.z(), tol);
+      EXPECT_NEAR(m.wrench.torque.y, t.y(), tol);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100u);
+  // /diagnostics: dem_node's last status is the end of the run.
+  std::map<std::string, std::string> kv;
+  for (const auto& v : status_.values) kv[v.key] = v.value;
+  EXPECT_EQ(status_.level, diagnostic_msgs::DiagnosticStatus::OK) << status_.message;
+  EXPECT_NEAR(std::stod(kv["sim_time"]), params_->coupled.duration, 1e-6);
+  EXPECT_EQ(kv["end_time"], "0.7");
+  EXPECT_GT(std::stod(kv["particle_steps_per_s"]), 1e5);
+  EXPECT_GT(std::stod(kv["real_time_factor"]), 0.0);
+  EXPECT_NEAR(std::stod(kv["eta"]), 0.0, 1e-6);  // the summed MBD time may stop just short
+  EXPECT_EQ(kv["lost_particles"], "0");
+  EXPECT_EQ(kv["paused"], "false");
 }
 
 }  // namespace

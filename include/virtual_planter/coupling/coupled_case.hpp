@@ -21,7 +21,10 @@
 //     threads: 2                            # [1, 256]
 //     skin: 1 mm                            # Verlet skin, (0, 0.1] m
 //     domain_margin: 0.2 m                  # the domain is the bin plus this on every side
-//     cache: output/beds                    # folder of the settled beds (soil_bed.hpp)
+//     cache: output/beds                    # optional: folder of the settled beds
+//                                           # (soil_bed.hpp); default: output/beds under
+//                                           # the current directory (the launch files
+//                                           # give cache:=, default $PWD/output/beds)
 //     bed: {length: 0.12 m, width: 0.12 m, depth: 0.03 m, radius: 2.5 mm, radius_spread: 0.1,
 //           material: beads, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s,
 //           wall_height: 0.05 m}            # bin walls from the floor to z = wall_height

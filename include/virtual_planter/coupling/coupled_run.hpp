@@ -19,8 +19,22 @@ using StepCallback = std::function<void(const StepStates&, const StepWrenches&)>
 // For every step k: states of step k -> DEM advance -> MBD apply; then on_step(states, wrenches).
 void run_in_process(MbdSide& mbd, DemSide& dem, const StepCallback& on_step = {});
 
-// "t = 0.120 / 0.400 s (30.0 %), real-time factor 0.052, 1.23e+07 particle-steps/s, ETA 5 s";
-// wall_seconds since the start, particle_steps done since the start.
+// Where a run stands, from wall_seconds and particle_steps since its start:
+//   real-time factor = sim_time / wall_seconds, rate = particle_steps / wall_seconds,
+//   ETA = (end_time - sim_time) / real-time factor (s of wall time).
+struct RunProgress {
+  double sim_time = 0.0;              // s
+  double end_time = 0.0;              // s
+  double fraction = 0.0;              // sim_time / end_time
+  double real_time_factor = 0.0;      // s of sim time per s of wall time
+  double particle_steps_per_s = 0.0;  // per s of wall time
+  double eta = 0.0;                   // s of wall time left
+};
+RunProgress run_progress(double sim_time, double end_time, double wall_seconds,
+                         std::int64_t particle_steps);
+
+// "t = 0.120 / 0.400 s (30.0 %), real-time factor 0.052, 1.23e+07 particle-steps/s, ETA 5 s"
+std::string progress_line(const RunProgress& p);
 std::string progress_line(double sim_time, double end_time, double wall_seconds,
                           std::int64_t particle_steps);
 

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <XmlRpcValue.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Twist.h>
+#include <geometry_msgs/WrenchStamped.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <virtual_planter/BodyStates.h>
 #include <virtual_planter/BodyWrenches.h>
@@ -14,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/coupling/dem_side.hpp"
 #include "virtual_planter/coupling/step_data.hpp"
 
@@ -28,6 +31,20 @@ virtual_planter::SeedStates seeds_msg(const std::vector<coupling::SeedSnapshot>&
                                       double time);
 // x, y, z float32 points (m) in frame "world", one row.
 sensor_msgs::PointCloud2 cloud_msg(const std::vector<Eigen::Vector3f>& points, double time);
+
+// A contact body's wrench in its own link frame (frame_id = the link's name, as robot_state_
+// publisher names the /tf frames) for rviz's WrenchStamped display and rqt_plot: the world-frame
+// force and torque (about the link origin) rotated by the link's orientation R (link -> world):
+//   f_link = R^T f_world,  tau_link = R^T tau_world.
+geometry_msgs::WrenchStamped wrench_msg(const coupling::BodyWrenchData& w,
+                                        const Eigen::Quaterniond& link_to_world, double time);
+
+// /diagnostics of one node: one status `name` (level OK, or WARN when `warning` is not empty,
+// which is then its message) with the run's progress as key-values in SI units: sim_time (s),
+// end_time (s), real_time_factor, particle_steps_per_s, eta (s of wall time), then `extra`.
+diagnostic_msgs::DiagnosticArray status_msg(
+    const std::string& name, const coupling::RunProgress& p, const std::string& warning,
+    const std::vector<std::pair<std::string, std::string>>& extra, double time);
 
 // A parameter tree as YAML text: maps, lists, strings, booleans, integers, and doubles with 17
 // significant digits (read back exactly).

@@ -7,12 +7,14 @@
 //   - the publisher that was connected is gone: it unregistered (the peer exited) or its
 //     process no longer accepts connections (killed, crashed; peer_check.hpp, checked once a
 //     second while waiting), or
-//   - no message came within the timeout (a hung peer), or
+//   - no message came within the timeout (a hung peer; the time while the peer says it is
+//     paused on the pause topic, see follow_pause, does not count), or
 //   - the node is shutting down (Ctrl-C, rosnode kill).
 #pragma once
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 
 #include <deque>
 #include <string>
@@ -34,6 +36,16 @@ class Inbox {
     sub_ = nh.subscribe(ops);
   }
 
+  // Follows the peer's latched std_msgs/Bool `topic` (true: paused by a user): while it is true
+  // the wait for the next message has no deadline.
+  void follow_pause(ros::NodeHandle& nh, const std::string& topic) {
+    ros::SubscribeOptions ops = ros::SubscribeOptions::create<std_msgs::Bool>(
+        topic, 10, [this](const std_msgs::Bool::ConstPtr& m) { paused_ = m->data; }, ros::VoidPtr(),
+        &queue_);
+    pause_sub_ = nh.subscribe(ops);
+  }
+  bool paused() const { return paused_; }
+
   // Waits until a publisher is connected (the peer is up); CouplingError after `timeout` s.
   void wait_for_publisher(double timeout) {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
@@ -48,10 +60,11 @@ class Inbox {
   }
 
   typename Msg::ConstPtr wait(double timeout) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+    ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
     ros::WallTime next_check = ros::WallTime::now() + ros::WallDuration(1.0);
     while (messages_.empty()) {
       check_ok();
+      if (paused_) deadline = ros::WallTime::now() + ros::WallDuration(timeout);
       if (connected_ && ros::WallTime::now() > next_check) {
         next_check = ros::WallTime::now() + ros::WallDuration(1.0);
         if (sub_.getNumPublishers() == 0 || !topic_publisher_alive(topic_))
@@ -83,6 +96,8 @@ class Inbox {
   std::string peer_;
   ros::CallbackQueue queue_;
   ros::Subscriber sub_;
+  ros::Subscriber pause_sub_;
+  bool paused_ = false;
   std::deque<typename Msg::ConstPtr> messages_;
   bool connected_ = false;
 };

@@ -19,7 +19,7 @@ struct NodeParams {
   std::string robot_description;  // URDF text
   double startup_timeout = 600;   // ~startup_timeout, s of wall time to wait for the peer
   double step_timeout = 60;       // ~step_timeout, s of wall time to wait for one reply
-  std::string output_dir;         // ~output_dir, default <package_root>/output/coupled
+  std::string output_dir;         // ~output_dir, default ./output/coupled (cwd)
 };
 
 // Throws config::ConfigError or coupling::CouplingError naming the parameter.

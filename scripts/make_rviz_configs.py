@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""Writes config/rviz/<case>.rviz for every coupled case in config/cases/ (and planter.rviz for
+the planter) from config/rviz/template.rviz.in: the machine (robot_description, /tf), the soil
+(dem/soil_cloud), each contact body's wrench (dem/wrench/<link>, geometry_msgs/WrenchStamped) and
+an orbit camera framing the bin: focal point at the bin's centre, distance 1.6 x its larger
+horizontal size (at least 0.6 m). Run after adding a case or changing a bin:
+    /usr/bin/python3 scripts/make_rviz_configs.py          (--check: exit 1 if any is stale)"""
+import os
+import re
+import sys
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASES = os.path.join(ROOT, "config", "cases")
+OUT = os.path.join(ROOT, "config", "rviz")
+
+WRENCH = """  - Class: rviz/WrenchStamped
+    Name: Wrench {link}
+    Enabled: true
+    Topic: /dem/wrench/{link}
+    Force Arrow Scale: 0.005
+    Torque Arrow Scale: 0.05
+    Arrow Width: 0.3
+    Force Color: 255; 85; 0
+    Torque Color: 0; 170; 255
+    Alpha: 1
+    History Length: 1
+    Queue Size: 2
+"""
+
+
+def length_m(text):
+    """A length of a case file in m ("0.45 m", "450 mm" or a bare number)."""
+    m = re.fullmatch(r"\s*([-+0-9.eE]+)\s*(m|mm|cm)?\s*", str(text))
+    if not m:
+        raise ValueError("not a length: %r" % text)
+    return float(m.group(1)) * {"m": 1.0, "mm": 1e-3, "cm": 1e-2, None: 1.0}[m.group(2)]
+
+
+def config_text(template, name, length, width, links):
+    text = template.replace("@NAME@", name)
+    text = text.replace("@WRENCHES@", "".join(WRENCH.format(link=l) for l in links))
+    text = text.replace("@FOCAL_X@", "%.3f" % (0.5 * length))
+    return text.replace("@DISTANCE@", "%.2f" % max(0.6, 1.6 * max(length, width)))
+
+
+def main():
+    check = "--check" in sys.argv[1:]
+    with open(os.path.join(OUT, "template.rviz.in")) as f:
+        template = f.read()
+    wanted = {}
+    for file in sorted(os.listdir(CASES)):
+        with open(os.path.join(CASES, file)) as f:
+            case = yaml.safe_load(f)
+        if not file.endswith(".yaml") or "mbd" not in case:
+            continue
+        bed = case["dem"]["bed"]
+        wanted[file[:-5] + ".rviz"] = config_text(
+            template, "case " + file, length_m(bed["length"]), length_m(bed["width"]),
+            case["mbd"]["contact_bodies"])
+    # The planter alone (urdf/planter.urdf, its four soil-engaging parts), as in bench_planter.
+    wanted["planter.rviz"] = wanted["bench_planter.rviz"].replace(
+        "case bench_planter.yaml", "the planter (urdf/planter.urdf)")
+    stale = []
+    for name, text in wanted.items():
+        path = os.path.join(OUT, name)
+        old = open(path).read() if os.path.exists(path) else None
+        if old != text:
+            stale.append(name)
+            if not check:
+                with open(path, "w") as f:
+                    f.write(text)
+    if check and stale:
+        print("make_rviz_configs: stale: %s (run scripts/make_rviz_configs.py)" % ", ".join(stale))
+        return 1
+    print("make_rviz_configs: %d configs %s" % (len(wanted), "up to date" if check else "written"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,100 @@
+// vp_resolve_case CASE.yaml --package-root DIR [--speed V] [--duration T]
+// The launch files' check of a coupled case (coupled_case.hpp) before anything starts: loads
+// the case with the launch overrides (speed: mbd.drive.speed, duration; empty = the case's
+// own), builds its multibody from the URDF its `urdf` key names (joints, springs, drive, initial
+// joints, contact bodies), and prints that URDF on stdout for the robot_description parameter
+// (<param command="...">). On any error: one line "vp_resolve_case: ..." on stderr naming the
+// file, key or launch argument and what is allowed, nothing on stdout, exit 1; usage errors
+// exit 2. A missing case file lists the cases shipped beside it.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "virtual_planter/coupling/coupled_run.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open (missing or unreadable)");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The names (file stems) of the case files in `dir`: YAML files with an `mbd` section.
+std::string cases_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path().extension() != ".yaml") continue;
+    try {
+      if (YAML::LoadFile(e.path().string())["mbd"]) names.push_back(e.path().stem().string());
+    } catch (const YAML::Exception&) {
+    }
+  }
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string usage =
+      "usage: vp_resolve_case CASE.yaml --package-root DIR [--speed V] [--duration T]\n";
+  std::string case_path, root, speed, duration;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--package-root" && k + 1 < argc) {
+      root = argv[++k];
+    } else if (a == "--speed" && k + 1 < argc) {
+      speed = argv[++k];
+    } else if (a == "--duration" && k + 1 < argc) {
+      duration = argv[++k];
+    } else if (case_path.empty() && a.rfind("--", 0) != 0) {
+      case_path = a;
+    } else {
+      std::cerr << usage;
+      return 2;
+    }
+  }
+  if (case_path.empty() || root.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+  try {
+    if (!fs::is_regular_file(case_path))
+      throw std::runtime_error("case file " + case_path + " does not exist; cases in " +
+                               fs::path(case_path).parent_path().string() + ": " +
+                               cases_in(fs::path(case_path).parent_path()) +
+                               " (case:=NAME), or give case_file:=PATH");
+    YAML::Node tree = YAML::LoadFile(case_path);
+    if (!speed.empty()) {
+      if (!tree["mbd"] || !tree["mbd"]["drive"])
+        throw std::runtime_error("speed:=" + speed + ": case " + case_path +
+                                 " has no mbd.drive (nothing is driven); leave speed empty");
+      tree["mbd"]["drive"]["speed"] = speed;
+    }
+    if (!duration.empty()) tree["duration"] = duration;
+    std::stringstream text;
+    text << tree;
+    const vp::coupling::CoupledCase c =
+        vp::coupling::load_case(vp::config::ConfigNode::load_string(text.str(), case_path), root,
+                                fs::path(case_path).parent_path().string());
+    const std::string urdf = read_text(c.urdf_file);
+    vp::coupling::MbdSide check(c, urdf, c.urdf_file, root);
+    std::cout << urdf;
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "vp_resolve_case: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,163 @@
+#!/usr/bin/python3
+"""rostest: the conventions every launch of the package follows (launch/coupled.launch through
+scripts/vp_launch, on the master of test/ros/launch_conventions.test):
+  - every shipped case resolves: the launch file's check passes, the case lands in /coupling,
+    robot_description is its URDF, and it has an rviz config;
+  - case:=nonexistent and an undeclared argument are refused in one line each, exit 2;
+  - a run that succeeds exits 0 with "run complete: outputs in DIR" last, a failing one exits 1
+    with "run failed: dem_node exited with status 1 ...";
+  - two cases in a row on one master: the second sees no key of the first;
+  - pause_physics / unpause_physics hold the run (no /clock, no step timeout while paused), and
+    /tf, read from Python with tf2_ros, has the case's link."""
+import os
+import re
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import roslaunch.config
+import rospkg
+import rospy
+import rostest
+import tf2_ros
+import yaml
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import Empty
+
+PKG = rospkg.RosPack().get_path("virtual_planter")
+LAUNCH = os.path.join(PKG, "launch", "coupled.launch")
+
+
+def vp_launch_program():
+    """bin/vp_launch of the first workspace on CMAKE_PREFIX_PATH (devel/bin or install/bin)."""
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
+        if os.access(os.path.join(prefix, "bin", "vp_launch"), os.X_OK):
+            return os.path.join(prefix, "bin", "vp_launch")
+    raise RuntimeError("no bin/vp_launch on CMAKE_PREFIX_PATH")
+
+
+def vp_launch(*args, timeout=300):
+    """Runs vp_launch; returns (exit status, stdout + stderr)."""
+    p = subprocess.run([vp_launch_program()] + list(args),
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout,
+                       universal_newlines=True)
+    return p.returncode, p.stdout
+
+
+def last_line(text):
+    return [l for l in text.splitlines() if l.strip()][-1]
+
+
+def shipped_cases():
+    out = []
+    for f in sorted(os.listdir(os.path.join(PKG, "config", "cases"))):
+        with open(os.path.join(PKG, "config", "cases", f)) as file:
+            if f.endswith(".yaml") and "mbd" in yaml.safe_load(file):
+                out.append(f[:-5])
+    return out
+
+
+class LaunchConventions(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_launch_conventions", anonymous=True)
+        cls.dir = tempfile.mkdtemp(prefix="vp_launch_")
+        cls.cache = os.path.join(cls.dir, "beds")
+
+    def run_case(self, case, *extra):
+        out = os.path.join(self.dir, case)
+        rc, text = vp_launch("coupled.launch", "case:=" + case, "output:=" + out,
+                             "cache:=" + self.cache, *extra)
+        return rc, text, out
+
+    def test_every_shipped_case_resolves(self):
+        cases = shipped_cases()
+        self.assertEqual(cases, ["bench_planter", "bench_wheel", "plate_on_slider", "towed_wheel"])
+        for case in cases:
+            config = roslaunch.config.load_config_default([(LAUNCH, ["case:=" + case])], None)
+            with open(os.path.join(PKG, "config", "cases", case + ".yaml")) as f:
+                urdf = yaml.safe_load(f)["urdf"].replace("package://virtual_planter", PKG)
+            with open(urdf) as f:
+                self.assertEqual(config.params["/robot_description"].value, f.read(), case)
+            self.assertIn("/coupling/mbd/contact_bodies", config.params, case)
+            self.assertTrue(os.path.isfile(os.path.join(PKG, "config", "rviz", case + ".rviz")))
+
+    def test_bad_arguments_are_one_line(self):
+        rc, text = vp_launch("coupled.launch", "case:=nonexistent")
+        self.assertEqual(rc, 2, text)
+        self.assertNotIn("Traceback", text)
+        self.assertRegex(text, r"vp_resolve_case: case file \S+/nonexistent.yaml does not exist; "
+                         r"cases in \S+: bench_planter, bench_wheel, plate_on_slider, towed_wheel")
+        self.assertEqual(last_line(text), "vp_launch: coupled.launch: a check refused the launch "
+                         "arguments (its message is above); nothing was started")
+        rc, text = vp_launch("coupled.launch", "cas:=towed_wheel")
+        self.assertEqual(rc, 2, text)
+        self.assertIn("unknown argument 'cas'; its arguments: case, case_file, speed", text)
+        rc, text = vp_launch("coupled.launch", "case:=plate_on_slider", "speed:=1.2")
+        self.assertEqual(rc, 2, text)
+        self.assertIn("speed:=1.2: case", text)
+        self.assertIn("has no mbd.drive", text)
+
+    def test_exit_status_and_two_cases_in_a_row(self):
+        rc, text, out = self.run_case("towed_wheel", "duration:=0.02", "speed:=0.2")
+        self.assertEqual(rc, 0, text)
+        self.assertEqual(last_line(text), "run complete: outputs in " + out)
+        self.assertNotIn("REQUIRED process", text)
+        with open(os.path.join(out, "inputs", "case.yaml")) as f:
+            first = yaml.safe_load(f)
+        self.assertEqual(first["mbd"]["drive"]["speed"], 0.2)
+        self.assertEqual(first["duration"], 0.02)
+        rc, text, out = self.run_case("plate_on_slider", "duration:=0.02")
+        self.assertEqual(rc, 0, text)
+        with open(os.path.join(out, "inputs", "case.yaml")) as f:
+            second = yaml.safe_load(f)
+        self.assertNotIn("drive", second["mbd"])  # the wheel's drive did not leak into it
+        self.assertEqual(sorted(rospy.get_param("/coupling/mbd")),
+                         ["contact_bodies", "simulation", "stops"])
+        # A node that fails at start: the seeds' time step is refused (exit 1 for the run).
+        with open(os.path.join(PKG, "config", "cases", "plate_on_slider.yaml")) as f:
+            case = yaml.safe_load(f)
+        case["dem"]["seeds"] = "package://virtual_planter/config/seeds.yaml"
+        bad = os.path.join(self.dir, "bad_seeds.yaml")
+        with open(bad, "w") as f:
+            yaml.safe_dump(case, f)
+        rc, text, out = self.run_case("plate_on_slider", "case_file:=" + bad)
+        self.assertEqual(rc, 1, text)
+        self.assertIn("dem.time_step: seeds of", text)
+        self.assertTrue(last_line(text).startswith(
+            "run failed: dem_node exited with status 1"), last_line(text))
+
+    def test_pause_holds_the_run_and_tf_is_readable(self):
+        result = {}
+        run = threading.Thread(target=lambda: result.update(zip(("rc", "text", "out"), self.run_case(
+            "plate_on_slider", "duration:=0.3", "step_timeout:=2"))))
+        run.start()
+        buffer = tf2_ros.Buffer()
+        listener = tf2_ros.TransformListener(buffer)  # noqa: F841 (fills the buffer)
+        clock = {"t": -1.0}
+        sub = rospy.Subscriber("/clock", Clock, lambda m: clock.update(t=m.clock.to_sec()))
+        deadline = time.time() + 240
+        while clock["t"] < 0.05 and time.time() < deadline and run.is_alive():
+            time.sleep(0.05)
+        self.assertGreaterEqual(clock["t"], 0.05, result.get("text"))
+        rospy.wait_for_service("/mbd_node/pause_physics", 10)
+        rospy.ServiceProxy("/mbd_node/pause_physics", Empty)()
+        time.sleep(0.5)
+        held = clock["t"]
+        time.sleep(4.0)  # twice the step timeout: dem_node must not give up
+        self.assertEqual(clock["t"], held)
+        t = buffer.lookup_transform("world", "plate", rospy.Time(0), rospy.Duration(10))
+        self.assertEqual(t.child_frame_id, "plate")
+        rospy.ServiceProxy("/mbd_node/unpause_physics", Empty)()
+        run.join(240)
+        sub.unregister()
+        self.assertEqual(result["rc"], 0, result["text"])
+        self.assertIn("mbd_node: paused at t = ", result["text"])
+        self.assertIn("mbd_node: resumed at t = ", result["text"])
+        self.assertGreater(clock["t"], held)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("virtual_planter", "launch_conventions", LaunchConventions)
