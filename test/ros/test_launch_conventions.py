@@ -8,7 +8,9 @@ scripts/vp_launch, on the master of test/ros/launch_conventions.test):
     with "run failed: dem_node exited with status 1 ...";
   - two cases in a row on one master: the second sees no key of the first;
   - pause_physics / unpause_physics hold the run (no /clock, no step timeout while paused), and
-    /tf, read from Python with tf2_ros, has the case's link."""
+    /tf, read from Python with tf2_ros, has the case's link;
+  - `make install` gives an install space (programs, launch, config, urdf, meshes, msgs) whose
+    setup.bash alone runs a case, writing to output:= and nothing into its share folder."""
 import os
 import re
 import subprocess
@@ -157,6 +159,37 @@ class LaunchConventions(unittest.TestCase):
         self.assertIn("mbd_node: paused at t = ", result["text"])
         self.assertIn("mbd_node: resumed at t = ", result["text"])
         self.assertGreater(clock["t"], held)
+
+    def test_run_from_install_space(self):
+        devel = [p for p in os.environ["CMAKE_PREFIX_PATH"].split(":")
+                 if os.path.isfile(os.path.join(p, "bin", "vp_launch"))][0]
+        ws = os.path.dirname(devel)
+        make = subprocess.run(["make", "-C", os.path.join(ws, "build"), "install"],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              universal_newlines=True, timeout=900)
+        self.assertEqual(make.returncode, 0, make.stdout[-3000:])
+        install = os.path.join(ws, "install")
+        share = os.path.join(install, "share", "virtual_planter")
+        for part in ("launch/coupled.launch", "config/cases/plate_on_slider.yaml",
+                     "config/rviz/plate_on_slider.rviz", "urdf/planter.urdf", "msg/BodyStates.msg",
+                     "scripts/vp_exec"):
+            self.assertTrue(os.path.isfile(os.path.join(share, part)), part)
+        run_dir = tempfile.mkdtemp(prefix="vp_install_run_")
+        out = os.path.join(run_dir, "out")
+        # A clean environment: only the install space's setup.bash and this test's master.
+        p = subprocess.run(
+            ["bash", "-c", "source %s/setup.bash && rospack find virtual_planter && cd %s && "
+             "vp_launch coupled.launch case:=plate_on_slider duration:=0.02 output:=%s "
+             "cache:=%s" % (install, run_dir, out, self.cache)],
+            env={"HOME": os.environ["HOME"], "PATH": "/usr/bin:/bin",
+                 "ROS_MASTER_URI": os.environ["ROS_MASTER_URI"]},
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+            timeout=300)
+        self.assertEqual(p.returncode, 0, p.stdout[-3000:])
+        self.assertEqual(p.stdout.splitlines()[0], share)
+        self.assertEqual(last_line(p.stdout), "run complete: outputs in " + out)
+        self.assertTrue(os.path.isfile(os.path.join(out, "coupling.csv")))
+        self.assertFalse(os.path.exists(os.path.join(share, "output")))
 
 
 if __name__ == "__main__":
