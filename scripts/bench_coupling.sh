@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Coupling overhead: the same coupled case run over ROS topics (launch/coupled.launch:
+# Coupling overhead: the same coupled case run over ROS topics (vp_launch coupled.launch:
 # mbd_node + dem_node, lock-step) and in one process (vp_couple), best of N interleaved rounds.
 # Reports the wall time of the coupling loop (first step to last; bed loading and node start-up
 # excluded) of each and their ratio, ROS / in-process, and checks the two records are equal.
@@ -15,14 +15,12 @@ out="$root/output/bench_coupling/$case_name"
 mkdir -p "$out"
 best() { sort -g | head -n 1; }
 case_file="$root/config/cases/$case_name.yaml"
-urdf_file="$root/$(sed -n 's#^urdf: package://virtual_planter/\([^ ]*\).*#\1#p' "$case_file")"
 ros_times=() local_times=()
 for ((r = 1; r <= rounds; r++)); do
   t=$("$root/.ws/devel/lib/virtual_planter/vp_couple" "$case_file" \
     --output "$out/in_process" | sed -n 's/.*coupling loop \([0-9.]*\) s.*/\1/p')
   local_times+=("$t")
-  t=$(roslaunch virtual_planter coupled.launch case_file:="$case_file" urdf_file:="$urdf_file" \
-    output_dir:="$out/ros" 2>&1 |
+  t=$(vp_launch coupled.launch case:="$case_name" output:="$out/ros" cache:="$root/output/beds" 2>&1 |
     sed -n 's/.*coupling loop \([0-9.]*\) s.*/\1/p')
   ros_times+=("$t")
   echo "round $r: in-process ${local_times[-1]} s, ROS ${ros_times[-1]} s"

@@ -56,3 +56,4 @@ mur=$(/usr/bin/python3 -c "import json; print(json.load(open('$opt'))['actual'][
 slip --output "$out/verify" --set soil_steel.static_friction="$mu" \
   --set soil_steel.rolling_friction="$mur" | grep -E '"(reached|slip_angle_deg)"'
 echo "calibration: $((SECONDS - t0)) s in all"
+echo "run complete: outputs in $out"

@@ -2,7 +2,7 @@
 # finer bed (1.5 mm beads, about 34,000) with 15 DEM steps per MBD step, so that the DEM work
 # per coupling step (tens of ms) is closer to the reference scenario's (33 steps of 164,000).
 # Format: include/virtual_planter/coupling/coupled_case.hpp.
-urdf: package://virtual_planter/urdf/cases/towed_wheel.urdf   # the launch file: urdf_file:=...
+urdf: package://virtual_planter/urdf/cases/towed_wheel.urdf
 duration: 0.3 s
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
