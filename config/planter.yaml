@@ -73,6 +73,14 @@ planter:
     width: 50 mm
     sinkage: 0 mm               # wheel bottom on the soil surface in the working pose
     segments: 64
+  seed_tube:                    # assumed; in the furrower frame (share tip = origin)
+    inlet_u: 260 mm             # inlet axis point behind the share tip (seeds enter here)
+    inlet_height: 370 mm        # above the share tip, just below the front beam
+    outlet_u: 290 mm            # behind the share's rear (250 mm): seeds fall into the furrow
+    outlet_height: 30 mm        # above the furrow floor
+    inner_diameter: 30 mm
+    wall: 2 mm
+    segments: 12
 
 simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81 m/s^2]}   # study: MBD step 3e-4 s
 

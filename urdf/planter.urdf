@@ -249,4 +249,25 @@
       <geometry><mesh filename="package://virtual_planter/urdf/meshes/press_wheel.stl"/></geometry>
     </collision>
   </link>
+  <joint name="seed_tube_mount" type="fixed">
+    <parent link="furrower"/>
+    <child link="seed_tube"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="seed_tube">
+    <inertial>
+      <origin xyz="-0.274999992 1.64750963e-09 0.200000201" rpy="0 0 0"/>
+      <mass value="0.514439177"/>
+      <inertia ixx="0.00501940589" ixy="1.66687851e-11" ixz="-0.000431742093" iyy="0.00505750021" iyz="-5.9385212e-13" izz="0.000164401153"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="package://virtual_planter/urdf/meshes/seed_tube.stl"/></geometry>
+      <material name="steel"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="package://virtual_planter/urdf/meshes/seed_tube.stl"/></geometry>
+    </collision>
+  </link>
 </robot>

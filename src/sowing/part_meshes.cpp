@@ -185,6 +185,37 @@ TriangleMesh share_mesh(const FurrowerGeometry& f, const PlanterLayout& layout) 
   return m;
 }
 
+TriangleMesh tube_mesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r_in,
+                       double r_out, int segments) {
+  const double len = (b - a).norm();
+  if (!(len > 0.0) || !(r_in > 0.0) || !(r_out > r_in) || segments < 3)
+    throw std::invalid_argument("tube_mesh: needs a != b, 0 < r_in < r_out, 3 segments or more");
+  const Eigen::Vector3d d = (b - a) / len;
+  const Eigen::Vector3d ref =
+      std::abs(d.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d e1 = (ref - ref.dot(d) * d).normalized(), e2 = d.cross(e1);
+  TriangleMesh m;
+  const int n = segments;
+  // Rings: outer at a, outer at b, inner at a, inner at b (n vertices each); e1 x e2 = d.
+  for (double r : {r_out, r_in})
+    for (const Eigen::Vector3d* end : {&a, &b})
+      for (int k = 0; k < n; ++k) {
+        const double t = 2.0 * M_PI * k / n;
+        add_vertex(m, *end + r * (std::cos(t) * e1 + std::sin(t) * e2));
+      }
+  auto oa = [&](int k) { return k % n; };
+  auto ob = [&](int k) { return n + k % n; };
+  auto ia = [&](int k) { return 2 * n + k % n; };
+  auto ib = [&](int k) { return 3 * n + k % n; };
+  for (int k = 0; k < n; ++k) {
+    add_quad(m, oa(k), oa(k + 1), ob(k + 1), ob(k));  // outer wall, facing away from the axis
+    add_quad(m, ia(k), ib(k), ib(k + 1), ia(k + 1));  // inner wall, facing the axis
+    add_quad(m, oa(k), ia(k), ia(k + 1), oa(k + 1));  // ring at a, facing -d
+    add_quad(m, ob(k), ob(k + 1), ib(k + 1), ib(k));  // ring at b, facing +d
+  }
+  return m;
+}
+
 std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const PlanterLayout& layout) {
   std::vector<PartMesh> parts;
   const auto& tf = g.traction_frame.box;
@@ -218,6 +249,10 @@ std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const Plante
   };
   parts.push_back({"press_wheel_arm", merge_meshes(plate(1.0), plate(-1.0))});
   parts.push_back({"press_wheel", disc_mesh(p.diameter, p.width, p.segments)});
+  const SeedTubeGeometry& t = g.seed_tube;
+  parts.push_back({"seed_tube",
+                   tube_mesh({-t.inlet_u, 0.0, t.inlet_height}, {-t.outlet_u, 0.0, t.outlet_height},
+                             0.5 * t.inner_diameter, 0.5 * t.inner_diameter + t.wall, t.segments)});
   for (PartMesh& part : parts) part.mesh = rounded_for_stl(part.mesh);
   return parts;
 }

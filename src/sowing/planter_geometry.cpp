@@ -291,6 +291,29 @@ PlanterLayout compute_layout(const PlanterGeometry& g, const Fail& fail) {
              " makes the discs cut a beam (disc top z = " + mm(disc_c.y() + disc_half.z()) + ")");
   if (overlap(wheel_rect, share_rect))
     fail("press_wheel", "arm_length", "puts the press wheel into the furrower");
+
+  // ---- seed tube: behind the share and the shank, below the beam ----
+  const SeedTubeGeometry& st = g.seed_tube;
+  if (st.outlet_height >= f.share_height)
+    fail("seed_tube", "outlet_height",
+         mm(st.outlet_height) + " must be below the share's top (share_height " +
+             mm(f.share_height) + ")");
+  if (st.inlet_height <= f.share_height || st.inlet_height >= l.shank_top_z)
+    fail("seed_tube", "inlet_height",
+         mm(st.inlet_height) + " must lie between the share's top " + mm(f.share_height) +
+             " and the front beam's underside " + mm(l.shank_top_z) + " (share frame)");
+  // Horizontal half-extent of the tube's cross-section (its axis leans by atan(du / dz)).
+  const double du = st.outlet_u - st.inlet_u, dz = st.inlet_height - st.outlet_height;
+  const double half = (0.5 * st.inner_diameter + st.wall) * std::hypot(du, dz) / dz;
+  const double u_at_top = st.outlet_u - du * (f.share_height - st.outlet_height) / dz;
+  if (std::min(u_at_top, st.outlet_u) - half < f.share_length + kClearance)
+    fail("seed_tube", "outlet_u",
+         "the tube (outer half-width " + mm(half) + ") would cut the share: below its top it " +
+             "must stay behind share_length " + mm(f.share_length));
+  if (std::min(st.inlet_u, u_at_top) - half < l.shank_rear_u + kClearance)
+    fail("seed_tube", "inlet_u",
+         "the tube (outer half-width " + mm(half) + ") would cut the shank, whose rear is " +
+             mm(l.shank_rear_u) + " behind the tip");
   return l;
 }
 
@@ -394,6 +417,16 @@ PlanterGeometry read_geometry(const ConfigNode& pl) {
   pg.width = length(p, "width", Range::closed(0.005, 0.5));
   pg.sinkage = length(p, "sinkage", Range::closed(0.0, 0.1));
   pg.segments = segments(p, "segments");
+
+  const ConfigNode t = pl.child("seed_tube");
+  SeedTubeGeometry& tg = g.seed_tube;
+  tg.inlet_u = length(t, "inlet_u");
+  tg.inlet_height = length(t, "inlet_height");
+  tg.outlet_u = length(t, "outlet_u");
+  tg.outlet_height = length(t, "outlet_height");
+  tg.inner_diameter = length(t, "inner_diameter", Range::closed(0.005, 0.1));
+  tg.wall = length(t, "wall", Range::closed(0.0005, 0.02));
+  tg.segments = segments(t, "segments");
   return g;
 }
 

@@ -88,7 +88,7 @@ const std::vector<std::string>& planter_joint_names() {
                                               "metering_wheel_shaft", "rear_beam_mount",
                                               "coverer_pivot",        "left_disc_axle",
                                               "right_disc_axle",      "press_wheel_arm_pivot",
-                                              "press_wheel_axle"};
+                                              "press_wheel_axle",     "seed_tube_mount"};
   return names;
 }
 
@@ -152,6 +152,9 @@ std::string planter_urdf_text(const PlanterGeometry& g, const PlanterLayout& l,
   write_joint(out, "press_wheel_axle", "continuous", "press_wheel_arm", "press_wheel",
               l.press_wheel_center, kZero, &kAxisY, nullptr);
   link("press_wheel");
+  write_joint(out, "seed_tube_mount", "fixed", "furrower", "seed_tube", kZero, kZero, nullptr,
+              nullptr);
+  link("seed_tube");
   out << "</robot>\n";
   return out.str();
 }

@@ -106,6 +106,36 @@ TEST(PartMeshes, BuildersAreClosedAndExact) {
   EXPECT_NEAR(mesh_volume(two), mesh_volume(box) + mesh_volume(bar), 1e-12);
 }
 
+// The tube's annulus of n-gons times its axis length (part_meshes.hpp).
+double seed_tube_volume(const vp::sowing::SeedTubeGeometry& t) {
+  const double r = 0.5 * t.inner_diameter, R = r + t.wall, n = t.segments;
+  const double len = std::hypot(t.outlet_u - t.inlet_u, t.inlet_height - t.outlet_height);
+  return 0.5 * n * std::sin(2.0 * M_PI / n) * (R * R - r * r) * len;
+}
+
+// A tube is a closed solid of the annulus' volume, its inner wall at r_in from the axis and its
+// outer wall at r_out (vertices), for an axis along y too.
+TEST(PartMeshes, TubeIsAClosedAnnulusAlongItsAxis) {
+  for (const Eigen::Vector3d& b : {Eigen::Vector3d(0.1, 0.0, -0.4), Eigen::Vector3d(0, 0.3, 0)}) {
+    const Eigen::Vector3d a(0.05, 0.0, 0.0);
+    const TriangleMesh t = tube_mesh(a, a + b, 0.015, 0.017, 12);
+    expect_solid(t, "tube");
+    EXPECT_NEAR(mesh_volume(t),
+                6.0 * std::sin(M_PI / 6.0) * (0.017 * 0.017 - 0.015 * 0.015) * b.norm(), 1e-12);
+    const Eigen::Vector3d d = b.normalized();
+    int inner = 0, outer = 0;
+    for (const Eigen::Vector3d& v : t.vertices) {
+      const Eigen::Vector3d rel = v - a;
+      const double radial = (rel - rel.dot(d) * d).norm();
+      inner += std::abs(radial - 0.015) < 1e-12;
+      outer += std::abs(radial - 0.017) < 1e-12;
+    }
+    EXPECT_EQ(inner, 24);
+    EXPECT_EQ(outer, 24);
+  }
+  EXPECT_THROW(tube_mesh({0, 0, 0}, {0, 0, 1}, 0.02, 0.01, 12), std::invalid_argument);
+}
+
 TEST(PartMeshes, EveryPartIsAClosedSolidOfItsAnalyticVolume) {
   const PlanterGeometry g = load_planter_geometry_file(kConfig);
   const PlanterLayout l = planter_layout(g);
@@ -130,7 +160,8 @@ TEST(PartMeshes, EveryPartIsAClosedSolidOfItsAnalyticVolume) {
       {"press_wheel_arm",
        2.0 * g.press_wheel.arm_length * g.press_wheel.arm_thickness * g.press_wheel.arm_height},
       {"press_wheel",
-       cylinder_volume(g.press_wheel.diameter, g.press_wheel.width, g.press_wheel.segments)}};
+       cylinder_volume(g.press_wheel.diameter, g.press_wheel.width, g.press_wheel.segments)},
+      {"seed_tube", seed_tube_volume(g.seed_tube)}};
   ASSERT_EQ(parts.size(), analytic.size());
   for (const PartMesh& p : parts) {
     SCOPED_TRACE(p.name);

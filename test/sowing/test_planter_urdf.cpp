@@ -100,7 +100,7 @@ TEST(PlanterUrdf, CommittedFilesAreWhatTheGeneratorMakesOfTheConfig) {
   // Deterministic: twice the same bytes.
   EXPECT_EQ(read_bytes(a.path / "planter.urdf"), read_bytes(b.path / "planter.urdf"));
   const std::set<std::string> generated = stl_names(a.path / "meshes");
-  EXPECT_EQ(generated.size(), 11u);
+  EXPECT_EQ(generated.size(), 12u);
   for (const std::string& name : generated)
     EXPECT_EQ(read_bytes(a.path / "meshes" / name), read_bytes(b.path / "meshes" / name)) << name;
   // Identical to the committed model; regenerate with
@@ -204,7 +204,8 @@ TEST(PlanterUrdf, ParsesWithTheExpectedTree) {
       {"left_disc_axle", urdf::Joint::CONTINUOUS, "coverer_linkage", "left_disc"},
       {"right_disc_axle", urdf::Joint::CONTINUOUS, "coverer_linkage", "right_disc"},
       {"press_wheel_arm_pivot", urdf::Joint::REVOLUTE, "rear_beam", "press_wheel_arm"},
-      {"press_wheel_axle", urdf::Joint::CONTINUOUS, "press_wheel_arm", "press_wheel"}};
+      {"press_wheel_axle", urdf::Joint::CONTINUOUS, "press_wheel_arm", "press_wheel"},
+      {"seed_tube_mount", urdf::Joint::FIXED, "furrower", "seed_tube"}};
   EXPECT_EQ(model->joints_.size(), expected.size());
   ASSERT_EQ(planter_joint_names().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -274,7 +275,7 @@ TEST(PlanterUrdf, InertialsAreTheMeshesInSteel) {
     // Triangle inequality of principal moments (a physical rigid body).
     EXPECT_LE(eig.maxCoeff(), eig.sum() - eig.maxCoeff() + 1e-12);
   }
-  EXPECT_EQ(links, 11);
+  EXPECT_EQ(links, 12);
 }
 
 TEST(PlanterUrdf, HangerLowerLimitPutsTheShareTipAtSowingDepth) {
@@ -305,7 +306,15 @@ TEST(PlanterUrdf, HangerLowerLimitPutsTheShareTipAtSowingDepth) {
         EXPECT_NEAR(z, -g.coverer.working_depth, 1e-3) << name;
       else if (name == "press_wheel")
         EXPECT_NEAR(z, -g.press_wheel.sinkage, 1e-3) << name;
-      else
+      else if (name == "seed_tube") {
+        // The outlet trails in the opened furrow, outlet_height above its floor: the lowest
+        // point of its outer ring, R sqrt(1 - d_z^2) below the axis (d: the unit axis).
+        const vp::sowing::SeedTubeGeometry& t = g.seed_tube;
+        const double du = t.outlet_u - t.inlet_u, dz = t.inlet_height - t.outlet_height;
+        const double R = 0.5 * t.inner_diameter + t.wall, dz_unit = dz / std::hypot(du, dz);
+        EXPECT_NEAR(z, -g.sowing_depth + t.outlet_height - R * std::sqrt(1.0 - dz_unit * dz_unit),
+                    1e-6);
+      } else
         EXPECT_GT(z, 0.0) << name;
     }
   }
@@ -366,6 +375,19 @@ TEST(PlanterGeometryConfig, IntersectingPartsNameTheKey) {
                            "disc_spacing: 180 mm", "disc_spacing: 260 mm"));
   EXPECT_NE(e.find("planter.coverer.disc_diameter"), std::string::npos) << e;
   EXPECT_NE(e.find("beam"), std::string::npos) << e;
+  // A seed tube that would cut the share, cut the shank, or end below the furrow floor.
+  e = error_of(config_with("outlet_u: 290 mm", "outlet_u: 255 mm"));
+  EXPECT_NE(e.find("planter.seed_tube.outlet_u"), std::string::npos) << e;
+  EXPECT_NE(e.find("would cut the share"), std::string::npos) << e;
+  e = error_of(config_with(config_with("inlet_u: 260 mm", "inlet_u: 200 mm"), "outlet_u: 290 mm",
+                           "outlet_u: 400 mm"));
+  EXPECT_NE(e.find("planter.seed_tube.inlet_u"), std::string::npos) << e;
+  EXPECT_NE(e.find("would cut the shank"), std::string::npos) << e;
+  e = error_of(config_with("inlet_height: 370 mm", "inlet_height: 500 mm"));
+  EXPECT_NE(e.find("planter.seed_tube.inlet_height"), std::string::npos) << e;
+  EXPECT_NE(e.find("front beam's underside"), std::string::npos) << e;
+  e = error_of(config_with("outlet_height: 30 mm", "outlet_height: -5 mm"));
+  EXPECT_NE(e.find("planter.seed_tube.outlet_height"), std::string::npos) << e;
   // Discs so close that they cut each other.
   e = error_of(config_with("disc_spacing: 180 mm", "disc_spacing: 100 mm"));
   EXPECT_NE(e.find("planter.coverer.disc_spacing"), std::string::npos) << e;

@@ -11,6 +11,10 @@
 //    right angles) and axis_x x axis_y.
 //  - disc_mesh / cylinder: a prism of the regular n-gon inscribed in radius r, axis y; volume
 //    = pi r^2 h n sin(2 pi / n) / (2 pi) (polygon area (n/2) r^2 sin(2 pi / n)).
+//  - tube_mesh: a straight thick-walled tube from a to b, the annulus between the n-gons
+//    inscribed in inner and outer radius (vertices at angle 2 pi k / n from the axis' normal
+//    along y, or along x when the axis is y); walls and both end rings. Volume =
+//    (n/2) sin(2 pi / n) (r_out^2 - r_in^2) |b - a|.
 //  - share_mesh: the core share lofted through cross-sections at stations u (distance behind
 //    the tip): at each station a rectangle y in [-w(u), w(u)], z in [z_lo(u), z_hi(u)], with
 //    two extra top vertices at y = +-s(u), s = w shank_thickness / share_width. Stations: the
@@ -47,6 +51,9 @@ dem::TriangleMesh oriented_box_mesh(const Eigen::Vector3d& center, const Eigen::
 dem::TriangleMesh disc_mesh(double diameter, double thickness, int segments,
                             const Eigen::Vector3d& center = Eigen::Vector3d::Zero());
 
+// Tube of inner radius r_in < outer radius r_out along a -> b (m), n-gon sections.
+dem::TriangleMesh tube_mesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r_in,
+                            double r_out, int segments);
 // Two disjoint closed meshes as one (indices of b shifted).
 dem::TriangleMesh merge_meshes(const dem::TriangleMesh& a, const dem::TriangleMesh& b);
 
@@ -67,7 +74,7 @@ struct PartMesh {
 
 // Every part with a mesh, in URDF link order: traction_frame, front_beam, furrower,
 // meter_housing, metering_wheel, rear_beam, coverer_linkage, left_disc, right_disc,
-// press_wheel_arm, press_wheel. Coordinates are snapped to a 2^-24 m grid and rounded to
+// press_wheel_arm, press_wheel, seed_tube. Coordinates are snapped to a 2^-24 m grid and rounded to
 // float (as stored in STL), so mass properties computed from these meshes equal those of the
 // written files, and the STL normals are exact cross products (flag-independent bytes).
 std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const PlanterLayout& layout);

@@ -137,6 +137,24 @@ struct PressWheelGeometry {
   int segments = 64;
 };
 
+// The seed tube: a straight round tube of inner diameter d and wall t from its inlet (where the
+// meter's seeds enter) down behind the share to its outlet above the furrow floor, fixed to the
+// furrower and given in its frame (share tip at the origin, level in the working pose): axis
+// points (-inlet_u, 0, inlet_height) and (-outlet_u, 0, outlet_height), u behind the tip,
+// heights above the tip (the furrow floor). The meter's path down to the inlet is not modelled:
+// seeds are released at the inlet with its velocity. Checked: the outlet lies above the furrow
+// floor and below the share's top, the tube runs behind the share's rear (where it is below the
+// share's top) and behind the shank (above it), and the inlet below the front beam.
+struct SeedTubeGeometry {
+  double inlet_u = 0.26;
+  double inlet_height = 0.37;
+  double outlet_u = 0.29;
+  double outlet_height = 0.03;
+  double inner_diameter = 0.03;
+  double wall = 0.002;
+  int segments = 12;
+};
+
 struct PlanterGeometry {
   double density = 7850.0;             // kg/m^3, steel, every part
   double sowing_depth = 0.05;          // m, share tip below the soil surface on the hanger stop
@@ -148,6 +166,7 @@ struct PlanterGeometry {
   BoxSize rear_beam{0.30, 0.05, 0.05};
   CovererGeometry coverer;
   PressWheelGeometry press_wheel;
+  SeedTubeGeometry seed_tube;
 };
 
 // Quantities derived from the geometry (see the header comment for the formulas). Positions
