@@ -47,6 +47,7 @@ catkin_package(
 add_library(vp_config
   src/config/config_node.cpp
   src/config/range.cpp
+  src/config/text_file.cpp
   src/config/units.cpp)
 target_include_directories(vp_config PUBLIC include)
 target_link_libraries(vp_config PUBLIC yaml-cpp)
@@ -235,5 +236,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/coupled_wheel.test DEPENDENCIES test_coupled_run)
   add_rostest(test/ros/node_failures.test)
   add_rostest(test/ros/launch_conventions.test DEPENDENCIES vp_resolve_case)
+  add_rostest(test/ros/sowing.test DEPENDENCIES vp_resolve_case)
   add_dependencies(tests mbd_node dem_node vp_resolve_case test_coupled_run)
 endif()

@@ -15,6 +15,15 @@ materials:
     density: 1200 kg/m^3
     shear_modulus: 1.4e8 Pa
     poisson_ratio: 0.4
+  # maize with a reduced shear modulus, as is common DEM practice for stiff particles in soft
+  # soil: 1.4e8 Pa limits the DEM step to 4.7e-6 s (0.3 of the Rayleigh step of the seeds'
+  # smallest sphere, 1.6 mm), 2e6 Pa to 3.9e-5 s, ten times the soil's limit no longer; still
+  # twice as stiff as the soil. The sowing scenarios use it (dem.seed_material); its effect on
+  # the seeds' final positions is measured in docs/seed_modulus.md.
+  - name: maize_dem
+    density: 1200 kg/m^3
+    shear_modulus: 2.0e6 Pa
+    poisson_ratio: 0.4
 
 pairs:
   - materials: [soil, soil]       # restitution, friction, rolling: assumed
@@ -52,6 +61,26 @@ pairs:
     static_friction: 0.3
     rolling_friction: 0.02
   - materials: [maize, maize]     # assumed
+    model: hertz_mindlin
+    restitution: 0.5
+    static_friction: 0.3
+    rolling_friction: 0.02
+  - materials: [soil, maize_dem]  # as soil-maize
+    model: hertz_mindlin
+    restitution: 0.6
+    static_friction: 0.5
+    rolling_friction: 0.2
+  - materials: [steel, maize_dem] # as steel-maize
+    model: hertz_mindlin
+    restitution: 0.5
+    static_friction: 0.3
+    rolling_friction: 0.02
+  - materials: [maize, maize_dem] # as maize-maize (never both in one run)
+    model: hertz_mindlin
+    restitution: 0.5
+    static_friction: 0.3
+    rolling_friction: 0.02
+  - materials: [maize_dem, maize_dem]
     model: hertz_mindlin
     restitution: 0.5
     static_friction: 0.3

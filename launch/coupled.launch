@@ -9,6 +9,7 @@
        case       a case of config/cases/ (file name without .yaml); case_file:=PATH for another
        speed      mbd.drive.speed, e.g. 1.11 or "1.11 m/s" (cases with a drive)
        duration   simulated time, e.g. 0.2 or "200 ms"
+       shape      mbd.seed_meter.shape, a shape of the seeds file (cases with a seed meter)
        output     the run's folder (default: output/coupled/<case> under the current directory)
        cache      folder of the settled beds (default: output/beds under the current directory)
        gui        true: rviz with rviz:=FILE (default config/rviz/<case>.rviz)
@@ -20,6 +21,7 @@
   <arg name="case_file" default="$(find virtual_planter)/config/cases/$(arg case).yaml"/>
   <arg name="speed" default=""/>
   <arg name="duration" default=""/>
+  <arg name="shape" default=""/>
   <arg name="output" default="$(optenv PWD .)/output/coupled/$(arg case)"/>
   <arg name="cache" default="$(optenv PWD .)/output/beds"/>
   <arg name="gui" default="false"/>
@@ -33,11 +35,12 @@
   <param name="robot_description"
          command="$(find virtual_planter)/scripts/vp_exec vp_resolve_case $(arg case_file)
                   --package-root $(find virtual_planter) --speed '$(arg speed)'
-                  --duration '$(arg duration)'"/>
+                  --duration '$(arg duration)' --shape '$(arg shape)'"/>
   <group ns="coupling" clear_params="true">
     <rosparam command="load" file="$(arg case_file)"/>
     <param if="$(eval speed != '')" name="mbd/drive/speed" value="$(arg speed)"/>
     <param if="$(eval duration != '')" name="duration" value="$(arg duration)"/>
+    <param if="$(eval shape != '')" name="mbd/seed_meter/shape" value="$(arg shape)"/>
     <param name="dem/cache" value="$(arg cache)"/>
   </group>
 
@@ -47,6 +50,7 @@
     <param name="step_timeout" value="$(arg step_timeout)"/>
   </node>
   <node name="dem_node" pkg="virtual_planter" type="dem_node" output="screen" required="true">
+    <param name="output_dir" value="$(arg output)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
   </node>

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Writes config/rviz/<case>.rviz for every coupled case in config/cases/ (and planter.rviz for
-the planter) from config/rviz/template.rviz.in: the machine (robot_description, /tf), the soil
+"""Writes config/rviz/<name>.rviz for every coupled case in config/cases/ and every sowing scenario
+in config/scenarios/ (and planter.rviz for the planter) from config/rviz/template.rviz.in: the machine (robot_description, /tf), the soil
 (dem/soil_cloud), each contact body's wrench (dem/wrench/<link>, geometry_msgs/WrenchStamped) and
 an orbit camera framing the bin: focal point at the bin's centre, distance 1.6 x its larger
-horizontal size (at least 0.6 m). Run after adding a case or changing a bin:
+horizontal size (at least 0.6 m); for a scenario (a long bin) the camera follows the machine
+instead (target frame furrower, focal point 0.4 m behind the share tip, distance 2 m). Run after adding a case or changing a bin:
     /usr/bin/python3 scripts/make_rviz_configs.py          (--check: exit 1 if any is stale)"""
 import os
 import re
@@ -12,7 +13,7 @@ import sys
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CASES = os.path.join(ROOT, "config", "cases")
+FOLDERS = [os.path.join(ROOT, "config", "cases"), os.path.join(ROOT, "config", "scenarios")]
 OUT = os.path.join(ROOT, "config", "rviz")
 
 WRENCH = """  - Class: rviz/WrenchStamped
@@ -38,11 +39,15 @@ def length_m(text):
     return float(m.group(1)) * {"m": 1.0, "mm": 1e-3, "cm": 1e-2, None: 1.0}[m.group(2)]
 
 
-def config_text(template, name, length, width, links):
+def config_text(template, name, length, width, links, follow):
     text = template.replace("@NAME@", name)
     text = text.replace("@WRENCHES@", "".join(WRENCH.format(link=l) for l in links))
-    text = text.replace("@FOCAL_X@", "%.3f" % (0.5 * length))
-    return text.replace("@DISTANCE@", "%.2f" % max(0.6, 1.6 * max(length, width)))
+    if follow:  # a long bin: the camera rides with the machine
+        target, focal_x, distance = "furrower", -0.4, 2.0
+    else:
+        target, focal_x, distance = "world", 0.5 * length, max(0.6, 1.6 * max(length, width))
+    text = text.replace("@TARGET@", target).replace("@FOCAL_X@", "%.3f" % focal_x)
+    return text.replace("@DISTANCE@", "%.2f" % distance)
 
 
 def main():
@@ -50,18 +55,19 @@ def main():
     with open(os.path.join(OUT, "template.rviz.in")) as f:
         template = f.read()
     wanted = {}
-    for file in sorted(os.listdir(CASES)):
-        with open(os.path.join(CASES, file)) as f:
-            case = yaml.safe_load(f)
-        if not file.endswith(".yaml") or "mbd" not in case:
-            continue
-        bed = case["dem"]["bed"]
-        wanted[file[:-5] + ".rviz"] = config_text(
-            template, "case " + file, length_m(bed["length"]), length_m(bed["width"]),
-            case["mbd"]["contact_bodies"])
+    for folder in FOLDERS:
+        for file in sorted(os.listdir(folder)):
+            with open(os.path.join(folder, file)) as f:
+                case = yaml.safe_load(f)
+            if not file.endswith(".yaml") or "mbd" not in case:
+                continue
+            bed = case["dem"]["bed"]
+            wanted[file[:-5] + ".rviz"] = config_text(
+                template, "%s %s" % (os.path.basename(folder), file), length_m(bed["length"]),
+                length_m(bed["width"]), case["mbd"]["contact_bodies"], folder == FOLDERS[1])
     # The planter alone (urdf/planter.urdf, its four soil-engaging parts), as in bench_planter.
     wanted["planter.rviz"] = wanted["bench_planter.rviz"].replace(
-        "case bench_planter.yaml", "the planter (urdf/planter.urdf)")
+        "cases bench_planter.yaml", "the planter (urdf/planter.urdf)")
     stale = []
     for name, text in wanted.items():
         path = os.path.join(OUT, name)

@@ -1,20 +1,15 @@
 #!/usr/bin/env bash
-# Runs the default scenario from the workspace that scripts/setup.sh built.
-# The coupled planter run does not exist yet (issues 5 and 6). Until it does, this checks the
-# default scenario and its materials, then makes its settled soil bed (about a minute the first
-# time; later runs load it from output/beds/, cached by its parameters) and writes it with a
-# copy of the inputs to output/default/ (bed.vtp opens in ParaView).
+# Runs the default sowing scenario over ROS from the workspace that scripts/setup.sh built:
+#   vp_launch sowing.launch scenario:=quick   (config/scenarios/quick.yaml, 1.11 m/s, horse_tooth)
+# mbd_node (the planter, its springs, depth stop, drive and seed meter) and dem_node (the soil
+# bin, the seeds) exchange body poses and contact forces over topics in lock-step; a master is
+# started if none runs. Outputs: output/quick/1.11_horse_tooth/ (coupling.csv, seeds.csv,
+# summary.json, inputs/); the settled bed is cached in output/beds/. Extra arguments go to the
+# launch file (e.g. gui:=true, speed:=1.47, shape:=wedge). The last line says how it ended
+# (vp_launch), the exit status is the run's.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-bin="$root/.ws/devel/lib/virtual_planter"
-scenario=${1:-$root/config/scenario_default.yaml}
-out="$root/output/default"
-# The last line says how it ended, as every run does (README, vp_launch).
-if "$bin/vp_check_config" "$scenario" &&
-  "$bin/vp_make_bed" "$scenario" --output "$out" --cache "$root/output/beds"; then
-  echo "run complete: outputs in $out"
-else
-  status=$?
-  echo "run failed: exit status $status (the message is above)"
-  exit "$status"
-fi
+# shellcheck disable=SC1091
+source "$root/.ws/devel/setup.bash"
+cd "$root" || exit 1
+exec vp_launch sowing.launch scenario:=quick cache:="$root/output/beds" "$@"

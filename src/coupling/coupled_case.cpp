@@ -106,6 +106,10 @@ DemCase load_dem(const ConfigNode& n, const std::string& package_root,
     c.bodies.push_back(d);
   }
   if (n.has("seeds")) c.seeds_file = resolve_path(n, "seeds", package_root, base_dir);
+  if (n.has("seed_material")) {
+    if (c.seeds_file.empty()) throw n.error("seed_material", "needs dem.seeds (the seed shapes)");
+    c.seed_material = n.get_string("seed_material");
+  }
   const ConfigNode o = n.child("output");
   c.seed_state_rate =
       o.get_quantity("seed_state_rate", Dimension::kFrequency, Range::left_open(0.0, 1e5));

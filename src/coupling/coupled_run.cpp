@@ -48,6 +48,58 @@ std::string progress_line(double sim_time, double end_time, double wall_seconds,
   return progress_line(run_progress(sim_time, end_time, wall_seconds, particle_steps));
 }
 
+SeedRecord::SeedRecord(const std::string& path) : path_(path), out_(path) {
+  if (!out_) throw CouplingError(path + ": cannot write the seed record");
+  out_ << "time,seed,shape,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n";
+}
+
+void SeedRecord::write(double time, const std::vector<SeedSnapshot>& seeds) {
+  char buf[64];
+  auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, ",%.17g", v);
+    out_ << buf;
+  };
+  for (const SeedSnapshot& s : seeds) {
+    std::snprintf(buf, sizeof buf, "%.17g", time);
+    out_ << buf << "," << s.id << "," << s.shape;
+    for (double v : {s.position.x(), s.position.y(), s.position.z(), s.orientation.w(),
+                     s.orientation.x(), s.orientation.y(), s.orientation.z(), s.linear_velocity.x(),
+                     s.linear_velocity.y(), s.linear_velocity.z(), s.angular_velocity.x(),
+                     s.angular_velocity.y(), s.angular_velocity.z()})
+      num(v);
+    out_ << "\n";
+  }
+  out_.flush();
+  if (!out_) throw CouplingError(path_ + ": write failed");
+}
+
+std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds) {
+  std::int64_t n = 0;
+  for (const SeedSnapshot& s : seeds) n += s.position.z() < 0.0 && s.linear_velocity.norm() < 0.05;
+  return n;
+}
+
+void write_summary(const std::string& path, const RunSummary& s) {
+  std::ofstream out(path);
+  char rate[32], sim[32], wall[32];
+  std::snprintf(rate, sizeof rate, "%.6g", s.wall_time > 0 ? s.particle_steps / s.wall_time : 0.0);
+  std::snprintf(sim, sizeof sim, "%.9g", s.sim_time);
+  std::snprintf(wall, sizeof wall, "%.6g", s.wall_time);
+  out << "{\"spheres\": " << s.spheres << ", \"mbd_steps\": " << s.mbd_steps
+      << ", \"dem_steps\": " << s.dem_steps << ", \"sim_time\": " << sim
+      << ", \"wall_time\": " << wall << ", \"particle_steps\": " << s.particle_steps
+      << ", \"particle_steps_per_s\": " << rate
+      << ", \"bed_lost_particles\": " << s.bed_lost_particles
+      << ", \"lost_particles\": " << s.lost_particles
+      << ", \"seeds_released\": " << s.seeds_released << ", \"seeds_landed\": " << s.seeds_landed
+      << "}\n";
+  if (!out) throw CouplingError(path + ": cannot write the run summary");
+}
+
+bool due_at(double t0, double t1, double rate) {
+  return std::floor(t1 * rate) > std::floor(t0 * rate);
+}
+
 CouplingRecord::CouplingRecord(const std::string& path) : path_(path), out_(path) {
   if (!out_) throw CouplingError(path + ": cannot write the coupling record");
   out_ << "step,time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";

@@ -100,7 +100,10 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
     std::vector<double> radius;
     std::vector<std::int32_t> material;
     for (const auto& t : templates_) {
-      template_material_.push_back(material_index(materials, t.material, file, c.dem.seeds_file));
+      template_material_.push_back(
+          c.dem.seed_material.empty()
+              ? material_index(materials, t.material, file, c.dem.seeds_file)
+              : material_index(materials, c.dem.seed_material, file, "dem.seed_material"));
       for (double r : t.clump.radii) {
         radius.push_back(r);
         material.push_back(template_material_.back());

@@ -9,7 +9,9 @@
 // particle-steps/s, ETA, spheres, lost particles, paused) once a second; on the console the DEM
 // time step at start (coupled_case.hpp), progress (sim time, percent, real-time factor,
 // particle-steps/s, ETA) and at the end the lost particles of the bed making and of the run
-// (lost_particles.hpp; ROS_WARN when not zero). Exit 0 after the last step, 1 with a message naming
+// (lost_particles.hpp; ROS_WARN when not zero). Writes <~output_dir>/summary.json (RunSummary,
+// coupled_run.hpp) and, with seeds, seeds.csv (every seed's trajectory at the seed state rate).
+// Exit 0 after the last step, 1 with a message naming
 // the topic or parameter on any error (a wrong step, a missing body, a peer that is gone or
 // silent).
 #include <ros/ros.h>
@@ -18,6 +20,8 @@
 #include <map>
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <utility>
 
 #include "virtual_planter/coupling/coupled_run.hpp"
@@ -27,11 +31,6 @@
 #include "virtual_planter/ros/node_params.hpp"
 
 namespace {
-
-// Whether a publication at `rate` Hz of sim time falls in (t0, t1].
-bool due(double t0, double t1, double rate) {
-  return std::floor(t1 * rate) > std::floor(t0 * rate);
-}
 
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const vp::ros_io::NodeParams p = vp::ros_io::load_node_params(nh, pnh);
@@ -57,6 +56,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       c, vp::mbd::collision_shapes(p.robot_description, "robot_description", p.package_root),
       [](const std::string& line) { ROS_INFO("dem_node: %s", line.c_str()); });
   const std::int64_t steps = vp::coupling::step_count(c);
+  std::filesystem::create_directories(p.output_dir);
+  std::optional<vp::coupling::SeedRecord> seed_record;
+  if (!c.dem.seeds_file.empty()) seed_record.emplace(p.output_dir + "/seeds.csv");
   ROS_INFO("dem_node: %zu spheres, %zu contact bodies; waiting for mbd_node",
            dem.simulation().particles().size(), c.dem.bodies.size());
   states.wait_for_publisher(p.startup_timeout);
@@ -71,13 +73,17 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const vp::coupling::StepWrenches w = dem.advance(s);
     integrating += (ros::WallTime::now() - t0).toSec();
     wrench_pub.publish(vp::ros_io::to_msg(w));
-    if (due(s.time, w.end_time, wrench_rate))
+    if (vp::coupling::due_at(s.time, w.end_time, wrench_rate))
       for (std::size_t b = 0; b < w.bodies.size(); ++b)
         wrench_stamped_pub[w.bodies[b].name].publish(
             vp::ros_io::wrench_msg(w.bodies[b], s.bodies[b].orientation, s.time));
-    if (due(s.time, w.end_time, c.dem.seed_state_rate))
-      seeds_pub.publish(vp::ros_io::seeds_msg(dem.seeds(), w.end_time));
-    if (due(s.time, w.end_time, c.dem.cloud_rate) && cloud_pub.getNumSubscribers() > 0)
+    if (vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate)) {
+      const auto seeds = dem.seeds();
+      seeds_pub.publish(vp::ros_io::seeds_msg(seeds, w.end_time));
+      if (seed_record) seed_record->write(w.end_time, seeds);
+    }
+    if (vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate) &&
+        cloud_pub.getNumSubscribers() > 0)
       cloud_pub.publish(vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), w.end_time));
     const ros::WallTime now = ros::WallTime::now();
     const vp::coupling::RunProgress progress = vp::coupling::run_progress(
@@ -98,6 +104,23 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       ROS_INFO("dem_node: %s", vp::coupling::progress_line(progress).c_str());
     }
   }
+  const auto seeds = dem.seeds();
+  vp::coupling::RunSummary summary;
+  summary.spheres = std::int64_t(dem.simulation().particles().size());
+  summary.mbd_steps = steps;
+  summary.dem_steps = steps * c.dem.steps_per_mbd_step;
+  summary.sim_time = dem.simulation().time();
+  summary.wall_time = (ros::WallTime::now() - start).toSec();
+  summary.particle_steps = dem.particle_steps();
+  summary.bed_lost_particles = dem.bed_lost_particles();
+  summary.lost_particles = dem.simulation().lost_particles();
+  summary.seeds_released = std::int64_t(seeds.size());
+  summary.seeds_landed = vp::coupling::landed_seeds(seeds);
+  vp::coupling::write_summary(p.output_dir + "/summary.json", summary);
+  ROS_INFO("dem_node: %lld seeds released, %lld landed; wrote %s/summary.json%s",
+           static_cast<long long>(summary.seeds_released),
+           static_cast<long long>(summary.seeds_landed), p.output_dir.c_str(),
+           seed_record ? " and seeds.csv" : "");
   ROS_INFO("dem_node: done, %lld steps, %.3f s integrating of %.3f s",
            static_cast<long long>(steps), integrating, (ros::WallTime::now() - start).toSec());
   for (const auto& [what, lost] :

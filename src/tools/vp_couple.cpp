@@ -2,30 +2,19 @@
 // Runs a coupled DEM-MBD case in one process (coupled_run.hpp), the same problem the ROS nodes
 // run over topics: the DEM time step at start (coupled_case.hpp), progress on the console, the
 // lost particles of the bed making and of the run at the end (lost_particles.hpp),
-// DIR/coupling.csv (every body's state and wrench per step) and DIR/inputs/. Exit 1 with the
-// error for bad input.
+// DIR/coupling.csv (every body's state and wrench per step), DIR/seeds.csv (with dem.seeds: every
+// seed's trajectory at dem.output.seed_state_rate, coupled_run.hpp) and DIR/inputs/. Exit 1 with
+// the error for bad input.
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
+#include <optional>
 
+#include "virtual_planter/config/text_file.hpp"
 #include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/dem/lost_particles.hpp"
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open (missing or unreadable)");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const std::string usage = "usage: vp_couple CASE.yaml [--output DIR] [--package-root DIR]\n";
@@ -53,16 +42,20 @@ int main(int argc, char** argv) {
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
     const vp::coupling::CoupledCase c = vp::coupling::load_case_file(case_path, root);
     std::cout << vp::coupling::time_step_line(c) << "\n";
-    const std::string urdf = read_text(c.urdf_file);
-    vp::coupling::save_inputs(output, read_text(case_path), urdf, c);
+    const std::string urdf = vp::config::read_text_file(c.urdf_file);
+    vp::coupling::save_inputs(output, vp::config::read_text_file(case_path), urdf, c);
     vp::coupling::MbdSide mbd(c, urdf, c.urdf_file, root);
     vp::coupling::DemSide dem(c, vp::mbd::collision_shapes(urdf, c.urdf_file, root),
                               [&](const std::string& line) { std::cout << "  " << line << "\n"; });
     vp::coupling::CouplingRecord record((fs::path(output) / "coupling.csv").string());
+    std::optional<vp::coupling::SeedRecord> seeds;
+    if (!c.dem.seeds_file.empty()) seeds.emplace((fs::path(output) / "seeds.csv").string());
     const double t_start = elapsed();
     double last = t_start;
     vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto& w) {
       record.write(s, w);
+      if (seeds && vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate))
+        seeds->write(w.end_time, dem.seeds());
       const double now = elapsed();
       if (now - last >= 2.0 || mbd.done()) {
         last = now;
@@ -75,7 +68,8 @@ int main(int argc, char** argv) {
               << dem.simulation().particles().size() << " spheres, coupling loop "
               << elapsed() - t_start << " s, " << dem.simulation().neighbor_builds()
               << " neighbour builds, " << dem.simulation().wall_builds()
-              << " wall-list builds; wrote " << output << "/coupling.csv and inputs/\n"
+              << " wall-list builds; wrote " << output << "/coupling.csv"
+              << (seeds ? ", seeds.csv" : "") << " and inputs/\n"
               << vp::dem::lost_particles_line("bed making", dem.bed_lost_particles()) << "\n"
               << vp::dem::lost_particles_line("coupled run", dem.simulation().lost_particles())
               << "\n";

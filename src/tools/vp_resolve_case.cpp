@@ -1,8 +1,9 @@
-// vp_resolve_case CASE.yaml --package-root DIR [--speed V] [--duration T]
+// vp_resolve_case CASE.yaml --package-root DIR [--speed V] [--duration T] [--shape S]
 // The launch files' check of a coupled case (coupled_case.hpp) before anything starts: loads
-// the case with the launch overrides (speed: mbd.drive.speed, duration; empty = the case's
-// own), builds its multibody from the URDF its `urdf` key names (joints, springs, drive, initial
-// joints, contact bodies), and prints that URDF on stdout for the robot_description parameter
+// the case with the launch overrides (speed: mbd.drive.speed, duration, shape:
+// mbd.seed_meter.shape; empty = the case's own), builds its multibody from the URDF its `urdf` key
+// names (joints, springs, drive, initial joints, contact bodies), and prints that URDF on stdout
+// for the robot_description parameter
 // (<param command="...">). On any error: one line "vp_resolve_case: ..." on stderr naming the
 // file, key or launch argument and what is allowed, nothing on stdout, exit 1; usage errors
 // exit 2. A missing case file lists the cases shipped beside it.
@@ -10,23 +11,16 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "virtual_planter/config/text_file.hpp"
 #include "virtual_planter/coupling/coupled_run.hpp"
+#include "virtual_planter/sowing/seed_templates.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open (missing or unreadable)");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The names (file stems) of the case files in `dir`: YAML files with an `mbd` section.
 std::string cases_in(const fs::path& dir) {
@@ -49,8 +43,9 @@ std::string cases_in(const fs::path& dir) {
 
 int main(int argc, char** argv) {
   const std::string usage =
-      "usage: vp_resolve_case CASE.yaml --package-root DIR [--speed V] [--duration T]\n";
-  std::string case_path, root, speed, duration;
+      "usage: vp_resolve_case CASE.yaml --package-root DIR [--speed V] [--duration T] "
+      "[--shape S]\n";
+  std::string case_path, root, speed, duration, shape;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--package-root" && k + 1 < argc) {
@@ -59,6 +54,8 @@ int main(int argc, char** argv) {
       speed = argv[++k];
     } else if (a == "--duration" && k + 1 < argc) {
       duration = argv[++k];
+    } else if (a == "--shape" && k + 1 < argc) {
+      shape = argv[++k];
     } else if (case_path.empty() && a.rfind("--", 0) != 0) {
       case_path = a;
     } else {
@@ -84,13 +81,27 @@ int main(int argc, char** argv) {
       tree["mbd"]["drive"]["speed"] = speed;
     }
     if (!duration.empty()) tree["duration"] = duration;
+    if (!shape.empty()) {
+      if (!tree["mbd"] || !tree["mbd"]["seed_meter"])
+        throw std::runtime_error("shape:=" + shape + ": case " + case_path +
+                                 " has no mbd.seed_meter (no seeds); leave shape empty");
+      tree["mbd"]["seed_meter"]["shape"] = shape;
+    }
     std::stringstream text;
     text << tree;
     const vp::coupling::CoupledCase c =
         vp::coupling::load_case(vp::config::ConfigNode::load_string(text.str(), case_path), root,
                                 fs::path(case_path).parent_path().string());
-    const std::string urdf = read_text(c.urdf_file);
+    const std::string urdf = vp::config::read_text_file(c.urdf_file);
     vp::coupling::MbdSide check(c, urdf, c.urdf_file, root);
+    if (c.mbd.seed_meter && !c.dem.seeds_file.empty()) {
+      const auto templates = vp::sowing::load_seed_templates_file(c.dem.seeds_file);
+      try {
+        vp::sowing::find_seed_template(templates, c.mbd.seed_meter->shape);
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(case_path + ": mbd.seed_meter.shape: " + e.what());
+      }
+    }
     std::cout << urdf;
     return 0;
   } catch (const std::exception& e) {

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include "virtual_planter/config/config_error.hpp"
 #include "virtual_planter/coupling/body_match.hpp"
@@ -349,6 +352,75 @@ TEST(DemSideSeeds, RefusesATimeStepTooLargeForTheSeedsAtStart) {
   EXPECT_NE(e.find("time step 4e-05 s exceeds 0.3 of the Rayleigh time step"), std::string::npos)
       << e;
   EXPECT_NE(e.find("of material 'maize'"), std::string::npos) << e;
+}
+
+// dem.seed_material replaces the seeds file's material: in the time-step check at start (and in
+// the seeds made); it needs dem.seeds and a material of the materials file.
+TEST(DemSideSeeds, SeedMaterialReplacesTheSeedsFilesMaterial) {
+  const std::string seeds =
+      replaced(replaced(plate_yaml(), "time_step: 4e-5 s", "time_step: 3e-5 s"),
+               "  bodies: [{link: plate, material: steel}]",
+               "  bodies: [{link: plate, material: steel}]\n"
+               "  seeds: package://virtual_planter/config/seeds.yaml");
+  const std::string urdf = read_text(kRoot + "/urdf/cases/plate_on_slider.urdf");
+  const auto shapes = vp::mbd::collision_shapes(urdf, "plate.urdf", kRoot);
+  // maize (1.4e8 Pa) needs dt <= 4.7e-6 s; beads (5e6 Pa) allow the 2.86e-5 s of this case.
+  EXPECT_NE(error_of([&] {
+              vp::coupling::DemSide(case_from(seeds), shapes);
+            }).find("of material 'maize'"),
+            std::string::npos);
+  const CoupledCase soft = case_from(seeds + "  seed_material: beads\n");
+  EXPECT_EQ(soft.dem.seed_material, "beads");
+  EXPECT_EQ(error_of([&] { vp::coupling::DemSide(soft, shapes); }), "(no error)");
+  EXPECT_NE(error_of([&] {
+              vp::coupling::DemSide(case_from(seeds + "  seed_material: wood\n"), shapes);
+            }).find("dem.seed_material: material 'wood' is not in"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              case_from(plate_yaml() + "  seed_material: beads\n");
+            }).find("needs dem.seeds"),
+            std::string::npos);
+}
+
+// seeds.csv: one row per seed and write, 17 digits (read back exactly); summary.json: the run's
+// figures; a seed has landed when at rest (< 0.05 m/s) below z = 0.
+TEST(RunOutputs, SeedRecordSummaryAndLandedSeeds) {
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("vp_outputs_" + std::to_string(getpid())))
+          .string();
+  std::filesystem::create_directories(dir);
+  std::vector<vp::coupling::SeedSnapshot> seeds(2);
+  seeds[0] = {3, "wedge", {0.1, 0.2, -0.0123456789012345}, {1, 0, 0, 0}, {0.01, 0, 0}, {0, 1, 0}};
+  seeds[1] = {4, "spherical", {0.3, 0.0, 0.2}, {0, 0, 1, 0}, {0, 0, -1.5}, {0, 0, 0}};
+  {
+    vp::coupling::SeedRecord record(dir + "/seeds.csv");
+    record.write(0.02, seeds);
+  }
+  EXPECT_EQ(read_text(dir + "/seeds.csv"),
+            "time,seed,shape,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n"
+            "0.02,3,wedge,0.10000000000000001,0.20000000000000001,-0.012345678901234501,1,0,0,0,"
+            "0.01,0,0,0,1,0\n"
+            "0.02,4,spherical,0.29999999999999999,0,0.20000000000000001,0,0,1,0,0,0,-1.5,0,0,0\n");
+  EXPECT_EQ(vp::coupling::landed_seeds(seeds), 1);
+  vp::coupling::RunSummary s;
+  s.spheres = 10;
+  s.mbd_steps = 2;
+  s.dem_steps = 16;
+  s.sim_time = 6e-4;
+  s.wall_time = 2.0;
+  s.particle_steps = 160;
+  s.seeds_released = 2;
+  s.seeds_landed = 1;
+  vp::coupling::write_summary(dir + "/summary.json", s);
+  EXPECT_EQ(read_text(dir + "/summary.json"),
+            "{\"spheres\": 10, \"mbd_steps\": 2, \"dem_steps\": 16, \"sim_time\": 0.0006, "
+            "\"wall_time\": 2, \"particle_steps\": 160, \"particle_steps_per_s\": 80, "
+            "\"bed_lost_particles\": 0, \"lost_particles\": 0, \"seeds_released\": 2, "
+            "\"seeds_landed\": 1}\n");
+  EXPECT_THROW(vp::coupling::SeedRecord("/nonexistent/dir/seeds.csv"), CouplingError);
+  EXPECT_TRUE(vp::coupling::due_at(0.019, 0.021, 50.0));
+  EXPECT_FALSE(vp::coupling::due_at(0.021, 0.039, 50.0));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ProgressLine, ShowsTimePercentRateAndEta) {

@@ -50,8 +50,19 @@ pairs:
 TEST(MaterialConfig, ShippedFileHasTheStudyValues) {
   const MaterialTable t =
       vp::dem::load_materials_file(std::string(VP_SOURCE_DIR) + "/config/materials.yaml");
-  ASSERT_EQ(t.size(), 3);
+  ASSERT_EQ(t.size(), 4);
   const int soil = t.index("soil"), steel = t.index("steel"), maize = t.index("maize");
+  // The reduced-modulus seeds of the sowing scenarios: maize in all but G, and its pairs.
+  const int dem_maize = t.index("maize_dem");
+  EXPECT_EQ(t.material(dem_maize).density, 1200.0);
+  EXPECT_EQ(t.material(dem_maize).shear_modulus, 2.0e6);
+  EXPECT_EQ(t.material(dem_maize).poisson_ratio, 0.4);
+  for (int other : {soil, steel, maize}) {
+    EXPECT_EQ(t.pair(dem_maize, other).model, t.pair(maize, other).model);
+    EXPECT_EQ(t.pair(dem_maize, other).static_friction, t.pair(maize, other).static_friction);
+    EXPECT_EQ(t.pair(dem_maize, other).rolling_friction, t.pair(maize, other).rolling_friction);
+    EXPECT_EQ(t.pair(dem_maize, other).restitution, t.pair(maize, other).restitution);
+  }
   EXPECT_EQ(t.material(soil).density, 2600.0);
   EXPECT_EQ(t.material(soil).shear_modulus, 1.0e6);
   EXPECT_EQ(t.material(soil).poisson_ratio, 0.3);

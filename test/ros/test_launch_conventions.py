@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: the conventions every launch of the package follows (launch/coupled.launch through
 scripts/vp_launch, on the master of test/ros/launch_conventions.test):
-  - every shipped case resolves: the launch file's check passes, the case lands in /coupling,
+  - every shipped case (coupled.launch) and scenario (sowing.launch) resolves: the launch
+    file's check passes, the case lands in /coupling with the launch overrides,
     robot_description is its URDF, and it has an rviz config;
   - case:=nonexistent and an undeclared argument are refused in one line each, exit 2;
   - a run that succeeds exits 0 with "run complete: outputs in DIR" last, a failing one exits 1
@@ -85,6 +86,18 @@ class LaunchConventions(unittest.TestCase):
                 self.assertEqual(config.params["/robot_description"].value, f.read(), case)
             self.assertIn("/coupling/mbd/contact_bodies", config.params, case)
             self.assertTrue(os.path.isfile(os.path.join(PKG, "config", "rviz", case + ".rviz")))
+        # The sowing scenarios through sowing.launch (its speed and shape defaults applied).
+        sowing = os.path.join(PKG, "launch", "sowing.launch")
+        with open(os.path.join(PKG, "urdf", "planter.urdf")) as f:
+            planter = f.read()
+        for name in sorted(os.listdir(os.path.join(PKG, "config", "scenarios"))):
+            scenario = name[:-5]
+            config = roslaunch.config.load_config_default(
+                [(sowing, ["scenario:=" + scenario, "shape:=wedge"])], None)
+            self.assertEqual(config.params["/robot_description"].value, planter, scenario)
+            self.assertEqual(config.params["/coupling/mbd/seed_meter/shape"].value, "wedge")
+            self.assertEqual(config.params["/coupling/mbd/drive/speed"].value, 1.11)
+            self.assertTrue(os.path.isfile(os.path.join(PKG, "config", "rviz", scenario + ".rviz")))
 
     def test_bad_arguments_are_one_line(self):
         rc, text = vp_launch("coupled.launch", "case:=nonexistent")
@@ -101,6 +114,9 @@ class LaunchConventions(unittest.TestCase):
         self.assertEqual(rc, 2, text)
         self.assertIn("speed:=1.2: case", text)
         self.assertIn("has no mbd.drive", text)
+        rc, text = vp_launch("sowing.launch", "shape:=pumpkin")
+        self.assertEqual(rc, 2, text)
+        self.assertIn("mbd.seed_meter.shape: unknown seed shape 'pumpkin'", text)
 
     def test_exit_status_and_two_cases_in_a_row(self):
         rc, text, out = self.run_case("towed_wheel", "duration:=0.02", "speed:=0.2")

@@ -30,6 +30,7 @@
 //           wall_height: 0.05 m}            # bin walls from the floor to z = wall_height
 //     bodies: [{link: plate, material: steel}]   # every contact body, meshed from the URDF
 //     seeds: package://virtual_planter/config/seeds.yaml           # optional: seed shapes
+//     seed_material: maize_dem              # optional: instead of the seeds file's material
 //     output: {seed_state_rate: 50 Hz, cloud_rate: 10 Hz, cloud_stride: 4}
 //
 // Paths: "package://virtual_planter/<p>" is <package_root>/<p>, absolute paths stay, other
@@ -103,6 +104,7 @@ struct DemCase {
   double wall_height = 0.0;  // m, top of the bin walls above z = 0
   std::vector<DemBody> bodies;
   std::string seeds_file;        // empty: no seeds
+  std::string seed_material;     // empty: the seeds file's material
   double seed_state_rate = 0.0;  // Hz of sim time
   double cloud_rate = 0.0;       // Hz of sim time
   int cloud_stride = 1;          // every n-th soil sphere in the cloud

@@ -51,6 +51,41 @@ class CouplingRecord {
   std::ofstream out_;
 };
 
+// Every seed's trajectory as CSV, one row per seed and write:
+//   time,seed,shape,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz
+// (centre of mass, orientation body -> world, velocities; SI units, world frame, 17 digits).
+// Programs write it at dem.output.seed_state_rate of sim time (due_at).
+class SeedRecord {
+ public:
+  explicit SeedRecord(const std::string& path);  // CouplingError if it cannot be written
+  void write(double time, const std::vector<SeedSnapshot>& seeds);
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+// The end-of-run summary (summary.json): sizes, cost and outcome of a coupled run.
+struct RunSummary {
+  std::int64_t spheres = 0;  // DEM spheres at the end (seed clump members included)
+  std::int64_t mbd_steps = 0;
+  std::int64_t dem_steps = 0;
+  double sim_time = 0.0;            // s
+  double wall_time = 0.0;           // s of the coupling loop
+  std::int64_t particle_steps = 0;  // sum over DEM steps of the spheres integrated
+  std::int64_t bed_lost_particles = 0;
+  std::int64_t lost_particles = 0;
+  std::int64_t seeds_released = 0;
+  std::int64_t seeds_landed = 0;  // at rest (speed < 0.05 m/s) below the original surface z = 0
+};
+// Seeds of `seeds` that have landed (as counted in RunSummary::seeds_landed).
+std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds);
+// Writes `s` as one JSON object (keys as the members, plus particle_steps_per_s) to `path`.
+void write_summary(const std::string& path, const RunSummary& s);
+
+// Whether an output at `rate` Hz of sim time falls in (t0, t1]: floor(t1 rate) > floor(t0 rate).
+bool due_at(double t0, double t1, double rate);
+
 // Writes <dir>/inputs/: case.yaml (case_text), robot_description.urdf (urdf_text) and copies
 // of the materials and seeds files the case names, so the run can be reproduced.
 void save_inputs(const std::string& dir, const std::string& case_text, const std::string& urdf_text,

@@ -1,0 +1,45 @@
+# Sowing scenario "quick" (the README's default run): the seeding unit of urdf/planter.urdf
+# (springs, stops and drive of config/planter.yaml) over a 3.8 m EEPA soil bin, its four
+# soil-engaging parts and the seed tube as contact bodies, the spoon-wheel meter releasing a
+# seed per 0.24 m of travel at the seed tube's inlet: ten seeds go through furrowing, covering
+# and compaction in 3.5 m of travel. Format: include/virtual_planter/coupling/coupled_case.hpp.
+#   vp_launch sowing.launch scenario:=quick [speed:=1.11] [shape:=horse_tooth] [gui:=true]
+# Entry into the soil: the machine starts with the share tip 20 mm before the bin's open front
+# face at working depth (a share placed inside a settled bed would blow it apart) and cuts in;
+# the first 0.2 m of travel is the entry. Coarsened against the study (../shared/
+# reference_study.md): soil spheres of 6 mm radius (the study's are finer), a 0.3 x 0.1 m
+# cross-section (the machine's tools span 0.28 m and work 50 mm deep), seeds of the reduced
+# modulus material maize_dem (config/materials.yaml; docs/seed_modulus.md) so that the DEM step
+# is 3e-4 s / 8 = 3.75e-5 s (0.04 of the soil's Rayleigh step, 0.29 of the seeds').
+urdf: package://virtual_planter/urdf/planter.urdf
+duration: 3.2 s
+mbd:
+  simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
+  joints:
+    - {joint: hanger, spring: {stiffness: 300 N*m/rad, preload: -200 N*m, damping: 20 N*m*s/rad,
+                               rest: 0 rad}}
+    - {joint: coverer_pivot, spring: {stiffness: 40 N*m/rad, preload: -15 N*m,
+                                      damping: 2 N*m*s/rad, rest: 0 rad}}
+    - {joint: press_wheel_arm_pivot, spring: {stiffness: 100 N*m/rad, preload: -40 N*m,
+                                              damping: 5 N*m*s/rad, rest: 0 rad}}
+  stops: {stiffness: 1e6, damping: 2000}
+  drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
+  contact_bodies: [furrower, left_disc, right_disc, press_wheel, seed_tube]
+  initial_joints:
+    - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
+  seed_meter: {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: seed_tube,
+               release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
+dem:
+  materials: package://virtual_planter/config/materials.yaml
+  time_step: 3.75e-5 s
+  threads: 2
+  skin: 1.5 mm
+  domain_margin: 0.3 m
+  bed: {length: 3.8 m, width: 0.3 m, depth: 0.1 m, radius: 6 mm, radius_spread: 0.1,
+        material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.2 m}
+  bodies: [{link: furrower, material: steel}, {link: left_disc, material: steel},
+           {link: right_disc, material: steel}, {link: press_wheel, material: steel},
+           {link: seed_tube, material: steel}]
+  seeds: package://virtual_planter/config/seeds.yaml
+  seed_material: maize_dem
+  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4}

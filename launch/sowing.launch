@@ -1,0 +1,38 @@
+<!-- A sowing scenario over ROS: the seeding unit (urdf/planter.urdf: springs, depth stop, drive,
+     seed meter and seed tube) through the soil bin of config/scenarios/<scenario>.yaml, mbd_node
+     and dem_node in lock-step, robot_state_publisher and, with gui:=true, rviz.
+       vp_launch sowing.launch                                  quick, 1.11 m/s, horse_tooth
+       vp_launch sowing.launch scenario:=quick speed:=1.47 shape:=wedge gui:=true output:=DIR
+     scenario   a file of config/scenarios/ without .yaml (scenario_file:=PATH for another)
+     speed      forward speed, m/s (the study's 0.75, 1.11, 1.47)
+     shape      seed shape of config/seeds.yaml: horse_tooth, spherical, wedge, irregular
+     output     default output/<scenario>/<speed>_<shape> under the current directory
+     duration, cache, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
+     Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),
+     seeds.csv (every seed's trajectory), summary.json and inputs/. -->
+<launch>
+  <arg name="scenario" default="quick"/>
+  <arg name="scenario_file" default="$(find virtual_planter)/config/scenarios/$(arg scenario).yaml"/>
+  <arg name="speed" default="1.11"/>
+  <arg name="shape" default="horse_tooth"/>
+  <arg name="duration" default=""/>
+  <arg name="output" default="$(optenv PWD .)/output/$(arg scenario)/$(arg speed)_$(arg shape)"/>
+  <arg name="cache" default="$(optenv PWD .)/output/beds"/>
+  <arg name="gui" default="false"/>
+  <arg name="rviz" default="$(find virtual_planter)/config/rviz/$(arg scenario).rviz"/>
+  <arg name="startup_timeout" default="600"/>
+  <arg name="step_timeout" default="60"/>
+  <include file="$(find virtual_planter)/launch/coupled.launch">
+    <arg name="case" value="$(arg scenario)"/>
+    <arg name="case_file" value="$(arg scenario_file)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="shape" value="$(arg shape)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="cache" value="$(arg cache)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="startup_timeout" value="$(arg startup_timeout)"/>
+    <arg name="step_timeout" value="$(arg step_timeout)"/>
+  </include>
+</launch>

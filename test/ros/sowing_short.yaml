@@ -1,0 +1,35 @@
+# The CI-sized sowing scenario of test/ros/sowing.test: config/scenarios/quick.yaml on a 1.6 m
+# bin, 80 mm deep, for 1.25 s: the first two seeds go through the tube into the furrow, the
+# discs cover the first and the press wheel rolls onto the soil. Format: coupled_case.hpp.
+urdf: package://virtual_planter/urdf/planter.urdf
+duration: 1.25 s
+mbd:
+  simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
+  joints:
+    - {joint: hanger, spring: {stiffness: 300 N*m/rad, preload: -200 N*m, damping: 20 N*m*s/rad,
+                               rest: 0 rad}}
+    - {joint: coverer_pivot, spring: {stiffness: 40 N*m/rad, preload: -15 N*m,
+                                      damping: 2 N*m*s/rad, rest: 0 rad}}
+    - {joint: press_wheel_arm_pivot, spring: {stiffness: 100 N*m/rad, preload: -40 N*m,
+                                              damping: 5 N*m*s/rad, rest: 0 rad}}
+  stops: {stiffness: 1e6, damping: 2000}
+  drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
+  contact_bodies: [furrower, left_disc, right_disc, press_wheel, seed_tube]
+  initial_joints:
+    - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
+  seed_meter: {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: seed_tube,
+               release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
+dem:
+  materials: package://virtual_planter/config/materials.yaml
+  time_step: 3.75e-5 s
+  threads: 2
+  skin: 1.5 mm
+  domain_margin: 0.3 m
+  bed: {length: 1.6 m, width: 0.3 m, depth: 0.08 m, radius: 6 mm, radius_spread: 0.1,
+        material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.2 m}
+  bodies: [{link: furrower, material: steel}, {link: left_disc, material: steel},
+           {link: right_disc, material: steel}, {link: press_wheel, material: steel},
+           {link: seed_tube, material: steel}]
+  seeds: package://virtual_planter/config/seeds.yaml
+  seed_material: maize_dem
+  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 1}

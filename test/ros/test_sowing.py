@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""rostest: the sowing scenario over ROS on a CI-sized bin (test/ros/sowing_short.yaml through
+launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.test):
+  - the run ends by itself, exit 0, "run complete: outputs in DIR" last; seed states, body
+    wrenches and /tf (the seed tube's frame) arrive while it runs;
+  - its outputs: coupling.csv, seeds.csv, summary.json and inputs/; no particle lost;
+  - the share works at the configured sowing depth (50 mm, within 15 %) once in the soil;
+  - the first seeds the meter released left the tube (released at its inlet, up high) and came
+    to rest in the furrow, below the original surface, within the share's width of the row;
+  - the share's draught is positive, finite and steady after the entry (mean and spread
+    printed; each third of the run within 40 % of the mean)."""
+import csv
+import json
+import math
+import os
+import subprocess
+import tempfile
+import threading
+import time
+import unittest
+
+import rospkg
+import rospy
+import rostest
+import tf2_ros
+from virtual_planter.msg import BodyWrenches, SeedStates
+
+PKG = rospkg.RosPack().get_path("virtual_planter")
+SOWING_DEPTH = 0.05  # m, config/planter.yaml
+SHARE_HALF_WIDTH = 0.06  # m
+ENTRY = 0.3  # s: the share has entered the bin (it starts 20 mm before it at 1.11 m/s)
+
+
+def vp_launch_program():
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
+        if os.access(os.path.join(prefix, "bin", "vp_launch"), os.X_OK):
+            return os.path.join(prefix, "bin", "vp_launch")
+    raise RuntimeError("no bin/vp_launch on CMAKE_PREFIX_PATH")
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def stats(values):
+    m = sum(values) / len(values)
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
+
+
+class Sowing(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_sowing", anonymous=True)
+        cls.dir = tempfile.mkdtemp(prefix="vp_sowing_")
+        cls.out = os.path.join(cls.dir, "out")
+        cls.seed_msgs, cls.wrench_msgs = [], []
+        subs = [rospy.Subscriber("/dem/seed_states", SeedStates, cls.seed_msgs.append),
+                rospy.Subscriber("/coupling/body_wrenches", BodyWrenches, cls.wrench_msgs.append)]
+        buffer = tf2_ros.Buffer()
+        listener = tf2_ros.TransformListener(buffer)  # noqa: F841 (fills the buffer)
+        result = {}
+
+        def run():
+            p = subprocess.run(
+                [vp_launch_program(), "sowing.launch", "scenario:=short",
+                 "scenario_file:=" + os.path.join(PKG, "test", "ros", "sowing_short.yaml"),
+                 "output:=" + cls.out, "cache:=" + os.path.join(cls.dir, "beds")],
+                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                timeout=900)
+            result.update(rc=p.returncode, text=p.stdout)
+
+        thread = threading.Thread(target=run)
+        thread.start()
+        cls.tf = None
+        while thread.is_alive():
+            if cls.tf is None:
+                try:
+                    cls.tf = buffer.lookup_transform("world", "seed_tube", rospy.Time(0))
+                except tf2_ros.TransformException:
+                    pass
+            time.sleep(0.2)
+        thread.join()
+        for s in subs:
+            s.unregister()
+        cls.rc, cls.text = result["rc"], result["text"]
+
+    def test_run_ends_by_itself_and_its_topics_arrive(self):
+        self.assertEqual(self.rc, 0, self.text[-3000:])
+        lines = [l for l in self.text.splitlines() if l.strip()]
+        self.assertEqual(lines[-1], "run complete: outputs in " + self.out)
+        self.assertGreater(len(self.wrench_msgs), 1000)
+        self.assertEqual([b.name for b in self.wrench_msgs[0].bodies],
+                         ["furrower", "left_disc", "right_disc", "press_wheel", "seed_tube"])
+        self.assertGreater(len(self.seed_msgs), 20)
+        self.assertGreaterEqual(max(len(m.seeds) for m in self.seed_msgs), 2)
+        self.assertIsNotNone(self.tf, "no /tf from world to seed_tube during the run")
+        for name in ("coupling.csv", "seeds.csv", "summary.json", "inputs/case.yaml"):
+            self.assertTrue(os.path.isfile(os.path.join(self.out, name)), name)
+
+    def test_no_particle_is_lost_and_seeds_land(self):
+        with open(os.path.join(self.out, "summary.json")) as f:
+            s = json.load(f)
+        print("summary: %s" % s)
+        self.assertEqual(s["bed_lost_particles"], 0)
+        self.assertEqual(s["lost_particles"], 0)
+        self.assertGreaterEqual(s["seeds_released"], 2)
+        self.assertGreaterEqual(s["seeds_landed"], 1)
+        self.assertEqual(s["dem_steps"], 8 * s["mbd_steps"])
+
+    def test_share_at_sowing_depth_with_steady_draught(self):
+        record = rows(os.path.join(self.out, "coupling.csv"))
+        share = [r for r in record if r["body"] == "furrower" and float(r["time"]) >= ENTRY]
+        depth, _ = stats([-float(r["z"]) for r in share])
+        self.assertLess(abs(depth - SOWING_DEPTH), 0.15 * SOWING_DEPTH, depth)
+        draught = [-float(r["fx"]) for r in share]  # the soil pushes the share back (-x)
+        self.assertTrue(all(math.isfinite(d) for d in draught))
+        mean, spread = stats(draught)
+        print("share: depth %.4f m, draught %.1f N mean, %.1f N spread" % (depth, mean, spread))
+        self.assertGreater(mean, 0.0)
+        third = len(draught) // 3
+        for k in range(3):
+            part, _ = stats(draught[k * third:(k + 1) * third])
+            self.assertLess(abs(part - mean), 0.4 * mean, "third %d: %.1f N" % (k, part))
+
+    def test_seeds_come_to_rest_in_the_furrow(self):
+        seeds = rows(os.path.join(self.out, "seeds.csv"))
+        rested = {}
+        for r in seeds:  # each seed's first state at rest: before the discs and wheel come by
+            speed = math.sqrt(sum(float(r[k]) ** 2 for k in ("vx", "vy", "vz")))
+            if r["seed"] not in rested and speed < 0.05 and float(r["z"]) < 0.0:
+                rested[r["seed"]] = r
+        self.assertGreaterEqual(len(rested), 2, "seeds at rest: %s" % sorted(rested))
+        first = [r for r in seeds if r["seed"] == "0"][0]
+        self.assertGreater(float(first["z"]), 0.25)  # released at the tube's inlet, up high
+        for seed, r in sorted(rested.items()):
+            print("seed %s: at rest at t %.3f s, x %.3f y %.4f z %.4f" % (
+                seed, float(r["time"]), float(r["x"]), float(r["y"]), float(r["z"])))
+            self.assertGreater(float(r["z"]), -SOWING_DEPTH - 0.03)  # in the furrow, not sunk
+            self.assertLess(abs(float(r["y"])), SHARE_HALF_WIDTH)  # in the row
+            self.assertGreater(float(r["x"]), 0.0)  # inside the bin
+
+
+if __name__ == "__main__":
+    rostest.rosrun("virtual_planter", "sowing", Sowing)
