@@ -9,7 +9,9 @@
 # (vp_launch), the exit status is the run's.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+set +u  # catkin's setup.bash is not nounset-clean
 # shellcheck disable=SC1091
 source "$root/.ws/devel/setup.bash"
+set -u
 cd "$root" || exit 1
 exec vp_launch sowing.launch scenario:=quick cache:="$root/output/beds" "$@"
