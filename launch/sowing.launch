@@ -5,7 +5,8 @@
        vp_launch sowing.launch scenario:=quick speed:=1.47 shape:=wedge gui:=true output:=DIR
      scenario   a file of config/scenarios/ without .yaml (scenario_file:=PATH for another)
      speed      forward speed, m/s (the study's 0.75, 1.11, 1.47)
-     shape      seed shape of config/seeds.yaml: horse_tooth, spherical, wedge, irregular
+     shape      seed shape of config/seeds.yaml: horse_tooth, spherical, wedge, irregular, or
+                mix (the four in turn)
      output     default output/<scenario>/<speed>_<shape> under the current directory
      duration, cache, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
      Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "virtual_planter/dem/step_ratio.hpp"
+#include "virtual_planter/sowing/seed_templates.hpp"
 
 namespace vp::coupling {
 
@@ -135,6 +136,17 @@ CoupledCase load_case(const ConfigNode& root, const std::string& package_root,
     throw root.error("dem.time_step", e.what());
   }
   c.dem.time_step = c.mbd.settings.time_step / c.dem.steps_per_mbd_step;
+  if (c.mbd.seed_meter) {  // the shapes it releases, in turn: one, or "mix" (every shape)
+    MeterCase& m = *c.mbd.seed_meter;
+    if (m.shape != "mix") {
+      m.shapes = {m.shape};
+    } else {
+      if (c.dem.seeds_file.empty())
+        throw root.error("mbd.seed_meter.shape", "'mix' needs dem.seeds (the shapes to mix)");
+      for (const auto& t : sowing::load_seed_templates_file(c.dem.seeds_file))
+        m.shapes.push_back(t.shape);
+    }
+  }
   const std::set<std::string> contact(c.mbd.contact_bodies.begin(), c.mbd.contact_bodies.end());
   std::set<std::string> meshed;
   for (const DemBody& b : c.dem.bodies) meshed.insert(b.link);

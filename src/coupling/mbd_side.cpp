@@ -51,8 +51,9 @@ void MbdSide::advance_meter() {
   const Eigen::Vector3d arm = ls.orientation * meter_case_->release_point;
   const Eigen::Vector3d v = ls.linear_velocity + ls.angular_velocity.cross(arm);
   for (const mbd::SeedRelease& r : meter_->advance(t, h, v0, drive.velocity(t + h)))
-    pending_.push_back({r.time, r.seed, meter_case_->shape, ls.position + arm + v * (r.time - t),
-                        ls.orientation, v, ls.angular_velocity});
+    pending_.push_back(
+        {r.time, r.seed, meter_case_->shapes[std::size_t(r.seed) % meter_case_->shapes.size()],
+         ls.position + arm + v * (r.time - t), ls.orientation, v, ls.angular_velocity});
 }
 
 StepStates MbdSide::states() const {

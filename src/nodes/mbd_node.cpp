@@ -5,10 +5,12 @@
 // of sim time (default 200; robot_state_publisher turns joint_states into /tf) and at the end.
 // Services ~pause_physics and ~unpause_physics (std_srvs/Empty, as Gazebo's): the run holds
 // before its next step, /clock stops, and coupling/paused (std_msgs/Bool, latched) tells
-// dem_node, whose step timeout then does not run.
+// dem_node, whose step timeout then does not run. A paused mbd_node whose master has been gone
+// for ~step_timeout stops with an error (nobody can resume it).
 // Writes <output_dir>/coupling.csv and <output_dir>/inputs/. Exit 0 at the end of the run, 1 with a
 // message naming the topic or parameter on any error (a wrong step, a missing body, a peer
 // that is gone or silent past ~step_timeout).
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -86,7 +88,18 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (paused) {
       paused_msg.data = true;
       paused_pub.publish(paused_msg);
-      while (paused && ros::ok()) ros::WallDuration(0.02).sleep();
+      // A paused run waits for unpause_physics, but not for a master that is gone (its
+      // launch was killed): nobody could resume it.
+      ros::WallTime master_seen = ros::WallTime::now();
+      while (paused && ros::ok()) {
+        ros::WallDuration(0.02).sleep();
+        if ((ros::WallTime::now() - master_seen).toSec() < 1.0) continue;
+        if (ros::master::check())
+          master_seen = ros::WallTime::now();
+        else if ((ros::WallTime::now() - master_seen).toSec() > p.step_timeout)
+          throw vp::coupling::CouplingError("the ROS master is gone while paused (for over " +
+                                            std::to_string(p.step_timeout) + " s); stopping");
+      }
       if (!ros::ok()) throw vp::coupling::CouplingError("mbd_node: shut down while paused");
       paused_msg.data = false;
       paused_pub.publish(paused_msg);

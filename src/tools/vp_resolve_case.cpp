@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
     if (c.mbd.seed_meter && !c.dem.seeds_file.empty()) {
       const auto templates = vp::sowing::load_seed_templates_file(c.dem.seeds_file);
       try {
-        vp::sowing::find_seed_template(templates, c.mbd.seed_meter->shape);
+        for (const std::string& shape : c.mbd.seed_meter->shapes)
+          vp::sowing::find_seed_template(templates, shape);
       } catch (const std::invalid_argument& e) {
         throw std::runtime_error(case_path + ": mbd.seed_meter.shape: " + e.what());
       }

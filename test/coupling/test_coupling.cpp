@@ -299,6 +299,31 @@ TEST(MbdSideMeter, ReleasesOneSeedPerSpacingOfTravelFromTheReleasePoint) {
             std::string::npos);
 }
 
+// shape: mix releases every shape of the seeds file in turn (seed k: shapes[k % 4]).
+TEST(MbdSideMeter, MixReleasesTheSeedsFilesShapesInTurn) {
+  std::string yaml = read_text(kRoot + "/config/cases/towed_wheel.yaml");
+  yaml = replaced(yaml, "  contact_bodies: [wheel]",
+                  "  contact_bodies: [wheel]\n"
+                  "  seed_meter: {cells: 4, spacing: 0.01 m, shape: mix, release_link: "
+                  "carriage, release_point: [0, 0, -0.05]}");
+  EXPECT_NE(error_of([&] { case_from(yaml); }).find("'mix' needs dem.seeds"), std::string::npos);
+  yaml = replaced(yaml, "  bodies: [{link: wheel, material: steel}]",
+                  "  bodies: [{link: wheel, material: steel}]\n"
+                  "  seeds: package://virtual_planter/config/seeds.yaml");
+  const CoupledCase c = case_from(yaml);
+  const std::vector<std::string> shapes{"horse_tooth", "spherical", "wedge", "irregular"};
+  EXPECT_EQ(c.mbd.seed_meter->shapes, shapes);
+  vp::coupling::MbdSide mbd(c, read_text(c.urdf_file), "wheel.urdf", kRoot);
+  std::vector<std::string> released;
+  while (released.size() < 6 && mbd.multibody().time() < 1.0) {
+    const vp::coupling::StepStates s = mbd.states();
+    for (const auto& r : s.releases) released.push_back(r.shape);
+    mbd.apply({s.step, s.time + s.duration, {{"wheel", {0, 0, 0}, {0, 0, 0}}}});
+  }
+  ASSERT_GE(released.size(), 6u);
+  for (std::size_t k = 0; k < released.size(); ++k) EXPECT_EQ(released[k], shapes[k % 4]) << k;
+}
+
 // initial_joints take units of the joint's kind (as the case header documents): lengths and
 // speeds for prismatic joints, angles and angular speeds for revolute ones; bare numbers are SI.
 TEST(MbdSideInitialJoints, TakeUnitsOfTheJointKind) {

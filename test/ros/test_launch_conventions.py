@@ -162,14 +162,16 @@ class LaunchConventions(unittest.TestCase):
         self.assertGreaterEqual(clock["t"], 0.05, result.get("text"))
         rospy.wait_for_service("/mbd_node/pause_physics", 10)
         rospy.ServiceProxy("/mbd_node/pause_physics", Empty)()
-        time.sleep(0.5)
-        held = clock["t"]
-        time.sleep(4.0)  # twice the step timeout: dem_node must not give up
-        self.assertEqual(clock["t"], held)
-        t = buffer.lookup_transform("world", "plate", rospy.Time(0), rospy.Duration(10))
-        self.assertEqual(t.child_frame_id, "plate")
-        rospy.ServiceProxy("/mbd_node/unpause_physics", Empty)()
-        run.join(240)
+        try:
+            time.sleep(0.5)
+            held = clock["t"]
+            time.sleep(4.0)  # twice the step timeout: dem_node must not give up
+            self.assertEqual(clock["t"], held)
+            t = buffer.lookup_transform("world", "plate", rospy.Time(0), rospy.Duration(10))
+            self.assertEqual(t.child_frame_id, "plate")
+        finally:  # a failed check must not leave the run paused for ever
+            rospy.ServiceProxy("/mbd_node/unpause_physics", Empty)()
+            run.join(240)
         sub.unregister()
         self.assertEqual(result["rc"], 0, result["text"])
         self.assertIn("mbd_node: paused at t = ", result["text"])

@@ -12,7 +12,8 @@
 //       - {joint: slider, position: 2 mm, velocity: 0 m/s}   # revolute: deg, rad, rad/s
 //                                           # (bare numbers: SI of the joint's kind)
 //     seed_meter:                           # optional; needs a drive (the ground speed)
-//       {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: carriage,
+//       {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: carriage,   # or shape:
+//                                           # mix: the seeds file's shapes in turn
 //        release_point: [0, 0, -0.05],       # m, in the release link's frame
 //        joint: metering_wheel_shaft}        # optional: turned at the meter's wheel speed
 //   dem:
@@ -71,8 +72,9 @@ struct InitialJoint {
 // each release leaves from release_point on release_link with that point's velocity.
 struct MeterCase {
   int cells = 1;
-  double spacing = 0.0;  // m
-  std::string shape;
+  double spacing = 0.0;             // m
+  std::string shape;                // a seed shape, or "mix": every shape of dem.seeds in turn
+  std::vector<std::string> shapes;  // what it releases, in turn (seed k: shapes[k % size])
   std::string release_link;
   Eigen::Vector3d release_point = Eigen::Vector3d::Zero();  // m, link frame
   std::string joint;                                        // "" : no joint turned

@@ -1,0 +1,44 @@
+# Sowing scenario "paper": the reference study's run (../shared/reference_study.md): its
+# 4.82 m x 0.42 m bin, its soil at 15 % moisture (config/materials.yaml: the calibrated
+# soil-steel set), 5 s simulated, MBD step 3e-4 s; its speeds 0.75, 1.11 and 1.47 m/s are the
+# launch argument speed:= (vp_launch sowing.launch scenario:=paper speed:=0.75). The bin holds
+# 4.6 m of travel: 5 s at 0.75 m/s (3.75 m); at 1.11 and 1.47 m/s run the whole bin with
+# duration:=4.1 and duration:=3.1.
+# Differences, and why: soil 0.15 m deep (the study's bin is 0.82 m high; the tools work 50 mm
+# deep and the deeper soil would only add cost), spheres of 4 mm radius, seeds of the reduced
+# modulus maize_dem (docs/seed_modulus.md) so that the DEM step is 3e-4 s / 15 = 2e-5 s instead
+# of the study's 9e-6 s. About 650,000 spheres: hours on 2 cores until the soil far from the
+# machine stops costing a full particle-step (issue 14, cost control). Entry into the soil and
+# the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
+urdf: package://virtual_planter/urdf/planter.urdf
+duration: 5 s
+mbd:
+  simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
+  joints:
+    - {joint: hanger, spring: {stiffness: 300 N*m/rad, preload: -200 N*m, damping: 20 N*m*s/rad,
+                               rest: 0 rad}}
+    - {joint: coverer_pivot, spring: {stiffness: 40 N*m/rad, preload: -15 N*m,
+                                      damping: 2 N*m*s/rad, rest: 0 rad}}
+    - {joint: press_wheel_arm_pivot, spring: {stiffness: 100 N*m/rad, preload: -40 N*m,
+                                              damping: 5 N*m*s/rad, rest: 0 rad}}
+  stops: {stiffness: 1e6, damping: 2000}
+  drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
+  contact_bodies: [furrower, left_disc, right_disc, press_wheel, seed_tube]
+  initial_joints:
+    - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
+  seed_meter: {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: seed_tube,
+               release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
+dem:
+  materials: package://virtual_planter/config/materials.yaml
+  time_step: 2e-5 s
+  threads: 2
+  skin: 1 mm
+  domain_margin: 0.3 m
+  bed: {length: 4.82 m, width: 0.42 m, depth: 0.15 m, radius: 4 mm, radius_spread: 0.1,
+        material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.2 m}
+  bodies: [{link: furrower, material: steel}, {link: left_disc, material: steel},
+           {link: right_disc, material: steel}, {link: press_wheel, material: steel},
+           {link: seed_tube, material: steel}]
+  seeds: package://virtual_planter/config/seeds.yaml
+  seed_material: maize_dem
+  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4}
