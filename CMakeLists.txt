@@ -17,7 +17,7 @@ if(VP_NATIVE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
-  rosgraph_msgs diagnostic_msgs std_srvs message_generation)
+  rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs message_generation)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -41,7 +41,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vp_config vp_dem vp_mbd vp_sowing vp_calib vp_coupling vp_ros
   CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-  std_srvs message_runtime)
+  std_srvs visualization_msgs message_runtime)
 
 # ---- core layers: no ROS headers below this line until the nodes section ----
 add_library(vp_config

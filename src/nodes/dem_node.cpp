@@ -2,7 +2,8 @@
 // bed, the materials and the contact bodies' collision meshes (from robot_description, the
 // files the URDF names) as the case in parameters says (node_params.hpp); for each step k waits
 // for coupling/body_states, moves the walls, integrates and publishes coupling/body_wrenches of
-// step k; publishes dem/seed_states and a decimated dem/soil_cloud (PointCloud2) at the case's
+// step k; publishes dem/seed_states, dem/seed_markers (visualization_msgs/MarkerArray) and a
+// decimated dem/soil_cloud (PointCloud2; latched, the last state again at the end) at the case's
 // rates of sim time, each contact body's wrench as geometry_msgs/WrenchStamped on
 // dem/wrench/<link> (in the link frame, conversions.hpp) at ~wrench_rate Hz of sim time (default
 // 200) and its status on /diagnostics (diagnostic_msgs: sim time, real-time factor,
@@ -16,6 +17,7 @@
 // silent).
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <map>
 
@@ -39,7 +41,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ros::Publisher wrench_pub =
       nh.advertise<virtual_planter::BodyWrenches>("coupling/body_wrenches", 10, /*latch=*/true);
   ros::Publisher seeds_pub = nh.advertise<virtual_planter::SeedStates>("dem/seed_states", 10);
-  ros::Publisher cloud_pub = nh.advertise<sensor_msgs::PointCloud2>("dem/soil_cloud", 2);
+  // Latched, and the last state published at the end: viewers see the final soil and seeds.
+  ros::Publisher cloud_pub =
+      nh.advertise<sensor_msgs::PointCloud2>("dem/soil_cloud", 2, /*latch=*/true);
+  ros::Publisher markers_pub =
+      nh.advertise<visualization_msgs::MarkerArray>("dem/seed_markers", 2, /*latch=*/true);
   double wrench_rate = 200.0;
   pnh.param("wrench_rate", wrench_rate, wrench_rate);
   if (!(wrench_rate > 0 && wrench_rate <= 1e5))
@@ -80,6 +86,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate)) {
       const auto seeds = dem.seeds();
       seeds_pub.publish(vp::ros_io::seeds_msg(seeds, w.end_time));
+      markers_pub.publish(vp::ros_io::seed_markers(seeds, w.end_time));
       if (seed_record) seed_record->write(w.end_time, seeds);
     }
     if (vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate) &&
@@ -105,6 +112,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     }
   }
   const auto seeds = dem.seeds();
+  cloud_pub.publish(
+      vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), dem.simulation().time()));
+  markers_pub.publish(vp::ros_io::seed_markers(seeds, dem.simulation().time()));
   vp::coupling::RunSummary summary;
   summary.spheres = std::int64_t(dem.simulation().particles().size());
   summary.mbd_steps = steps;

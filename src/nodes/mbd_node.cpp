@@ -53,7 +53,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   ros::Publisher states_pub =
       nh.advertise<virtual_planter::BodyStates>("coupling/body_states", 10, /*latch=*/true);
-  ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // Latched: a viewer opened after the run still learns the time at its end.
+  ros::Publisher clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10, /*latch=*/true);
   ros::Publisher joints_pub = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
   vp::ros_io::Inbox<virtual_planter::BodyWrenches> wrenches(nh, "coupling/body_wrenches",
                                                             "dem_node");

@@ -211,6 +211,32 @@ diagnostic_msgs::DiagnosticArray status_msg(
   return a;
 }
 
+visualization_msgs::MarkerArray seed_markers(const std::vector<coupling::SeedSnapshot>& seeds,
+                                             double time) {
+  visualization_msgs::Marker m;
+  m.header = header(time);
+  m.ns = "seeds";
+  m.id = 0;
+  m.type = visualization_msgs::Marker::SPHERE_LIST;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 0.008;
+  m.color.r = 0.95f;
+  m.color.g = 0.8f;
+  m.color.b = 0.2f;
+  m.color.a = 1.0f;
+  for (const coupling::SeedSnapshot& s : seeds) {
+    geometry_msgs::Point p;
+    p.x = s.position.x();
+    p.y = s.position.y();
+    p.z = s.position.z();
+    m.points.push_back(p);
+  }
+  visualization_msgs::MarkerArray a;
+  a.markers.push_back(m);
+  return a;
+}
+
 sensor_msgs::PointCloud2 cloud_msg(const std::vector<Eigen::Vector3f>& points, double time) {
   sensor_msgs::PointCloud2 m;
   m.header = header(time);

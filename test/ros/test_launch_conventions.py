@@ -6,7 +6,7 @@ scripts/vp_launch, on the master of test/ros/launch_conventions.test):
     robot_description is its URDF, and it has an rviz config;
   - case:=nonexistent and an undeclared argument are refused in one line each, exit 2;
   - a run that succeeds exits 0 with "run complete: outputs in DIR" last, a failing one exits 1
-    with "run failed: dem_node exited with status 1 ...";
+    with "run failed: dem_node exited with status 1 ...", an interrupted one (Ctrl-C) 130;
   - two cases in a row on one master: the second sees no key of the first;
   - pause_physics / unpause_physics hold the run (no /clock, no step timeout while paused), and
     /tf, read from Python with tf2_ros, has the case's link;
@@ -14,6 +14,7 @@ scripts/vp_launch, on the master of test/ros/launch_conventions.test):
     setup.bash alone runs a case, writing to output:= and nothing into its share folder."""
 import os
 import re
+import signal
 import subprocess
 import tempfile
 import threading
@@ -177,6 +178,22 @@ class LaunchConventions(unittest.TestCase):
         self.assertIn("mbd_node: paused at t = ", result["text"])
         self.assertIn("mbd_node: resumed at t = ", result["text"])
         self.assertGreater(clock["t"], held)
+
+    def test_interrupted_run_exits_130(self):
+        clock = {"t": -1.0}
+        sub = rospy.Subscriber("/clock", Clock, lambda m: clock.update(t=m.clock.to_sec()))
+        p = subprocess.Popen(
+            [vp_launch_program(), "coupled.launch", "case:=plate_on_slider", "duration:=0.4",
+             "output:=" + os.path.join(self.dir, "interrupted"), "cache:=" + self.cache],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        deadline = time.time() + 240
+        while clock["t"] < 0.02 and time.time() < deadline and p.poll() is None:
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        text = p.communicate(timeout=120)[0]
+        sub.unregister()
+        self.assertEqual(p.returncode, 130, text[-2000:])
+        self.assertTrue(last_line(text).startswith("run interrupted"), last_line(text))
 
     def test_run_from_install_space(self):
         devel = [p for p in os.environ["CMAKE_PREFIX_PATH"].split(":")

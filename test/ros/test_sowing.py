@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """rostest: the sowing scenario over ROS on a CI-sized bin (test/ros/sowing_short.yaml through
 launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.test):
-  - the run ends by itself, exit 0, "run complete: outputs in DIR" last; seed states, body
-    wrenches and /tf (the seed tube's frame) arrive while it runs;
+  - the run ends by itself, exit 0, "run complete: outputs in DIR" last; seed states, seed
+    markers, body wrenches and /tf (the seed tube's frame) arrive while it runs;
   - its outputs: coupling.csv, seeds.csv, summary.json and inputs/; no particle lost;
   - the share works at the configured sowing depth (50 mm, within 15 %) once in the soil;
   - the first seeds the meter released left the tube (released at its inlet, up high) and came
@@ -24,6 +24,7 @@ import rospy
 import rostest
 import tf2_ros
 from virtual_planter.msg import BodyWrenches, SeedStates
+from visualization_msgs.msg import Marker, MarkerArray
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 SOWING_DEPTH = 0.05  # m, config/planter.yaml
@@ -54,8 +55,9 @@ class Sowing(unittest.TestCase):
         rospy.init_node("test_sowing", anonymous=True)
         cls.dir = tempfile.mkdtemp(prefix="vp_sowing_")
         cls.out = os.path.join(cls.dir, "out")
-        cls.seed_msgs, cls.wrench_msgs = [], []
+        cls.seed_msgs, cls.wrench_msgs, cls.marker_msgs = [], [], []
         subs = [rospy.Subscriber("/dem/seed_states", SeedStates, cls.seed_msgs.append),
+                rospy.Subscriber("/dem/seed_markers", MarkerArray, cls.marker_msgs.append),
                 rospy.Subscriber("/coupling/body_wrenches", BodyWrenches, cls.wrench_msgs.append)]
         buffer = tf2_ros.Buffer()
         listener = tf2_ros.TransformListener(buffer)  # noqa: F841 (fills the buffer)
@@ -95,6 +97,11 @@ class Sowing(unittest.TestCase):
         self.assertGreater(len(self.seed_msgs), 20)
         self.assertGreaterEqual(max(len(m.seeds) for m in self.seed_msgs), 2)
         self.assertIsNotNone(self.tf, "no /tf from world to seed_tube during the run")
+        # dem/seed_markers for rviz: a sphere list, a point per seed at its centre of mass.
+        last = self.marker_msgs[-1].markers[0]
+        self.assertEqual((last.type, last.header.frame_id), (Marker.SPHERE_LIST, "world"))
+        with open(os.path.join(self.out, "summary.json")) as f:
+            self.assertEqual(len(last.points), json.load(f)["seeds_released"])  # the final state
         for name in ("coupling.csv", "seeds.csv", "summary.json", "inputs/case.yaml"):
             self.assertTrue(os.path.isfile(os.path.join(self.out, name)), name)
 

@@ -12,6 +12,7 @@
 #include <virtual_planter/BodyStates.h>
 #include <virtual_planter/BodyWrenches.h>
 #include <virtual_planter/SeedStates.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ coupling::StepWrenches from_msg(const virtual_planter::BodyWrenches& m);
 
 virtual_planter::SeedStates seeds_msg(const std::vector<coupling::SeedSnapshot>& seeds,
                                       double time);
+// The seeds for rviz: one SPHERE_LIST marker (ns "seeds", frame "world") with a point per seed
+// (centre of mass), 8 mm spheres in maize yellow; an empty list when there are none.
+visualization_msgs::MarkerArray seed_markers(const std::vector<coupling::SeedSnapshot>& seeds,
+                                             double time);
 // x, y, z float32 points (m) in frame "world", one row.
 sensor_msgs::PointCloud2 cloud_msg(const std::vector<Eigen::Vector3f>& points, double time);
 
