@@ -42,6 +42,15 @@ catkin_make "${catkin_args[@]}" "$jobs" > "$ws/build.log" 2>&1 || {
   echo "setup: build failed (full log: $ws/build.log)" >&2
   exit 1
 }
+# catkin caches the test environment (build/catkin_generated/setup_cached.sh) when it first
+# configures, before devel/lib/python3/dist-packages exists: the rostests' Python would not see
+# this package's messages. One more configure of a fresh workspace records it.
+if ! grep -q "dist-packages" "$ws/build/catkin_generated/setup_cached.sh"; then
+  cmake "$ws/build" >> "$ws/build.log" 2>&1 || {
+    echo "setup: re-configuring $ws/build failed (log: $ws/build.log)" >&2
+    exit 1
+  }
+fi
 echo "setup: built in $ws (log: $ws/build.log)"
 
 # 3. What was asked for.
