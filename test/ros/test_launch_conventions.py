@@ -13,7 +13,6 @@ scripts/vp_launch, on the master of test/ros/launch_conventions.test):
   - `make install` gives an install space (programs, launch, config, urdf, meshes, msgs) whose
     setup.bash alone runs a case, writing to output:= and nothing into its share folder."""
 import os
-import re
 import signal
 import subprocess
 import tempfile
@@ -29,29 +28,10 @@ import tf2_ros
 import yaml
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Empty
+from vp_launch_support import last_line, vp_launch, vp_launch_program
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 LAUNCH = os.path.join(PKG, "launch", "coupled.launch")
-
-
-def vp_launch_program():
-    """bin/vp_launch of the first workspace on CMAKE_PREFIX_PATH (devel/bin or install/bin)."""
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        if os.access(os.path.join(prefix, "bin", "vp_launch"), os.X_OK):
-            return os.path.join(prefix, "bin", "vp_launch")
-    raise RuntimeError("no bin/vp_launch on CMAKE_PREFIX_PATH")
-
-
-def vp_launch(*args, timeout=300):
-    """Runs vp_launch; returns (exit status, stdout + stderr)."""
-    p = subprocess.run([vp_launch_program()] + list(args),
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout,
-                       universal_newlines=True)
-    return p.returncode, p.stdout
-
-
-def last_line(text):
-    return [l for l in text.splitlines() if l.strip()][-1]
 
 
 def shipped_cases():

@@ -24,19 +24,13 @@ import rospy
 import rostest
 import tf2_ros
 from virtual_planter.msg import BodyWrenches, SeedStates
+from vp_launch_support import last_line, vp_launch_program
 from visualization_msgs.msg import Marker, MarkerArray
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 SOWING_DEPTH = 0.05  # m, config/planter.yaml
 SHARE_HALF_WIDTH = 0.06  # m
 ENTRY = 0.3  # s: the share has entered the bin (it starts 20 mm before it at 1.11 m/s)
-
-
-def vp_launch_program():
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        if os.access(os.path.join(prefix, "bin", "vp_launch"), os.X_OK):
-            return os.path.join(prefix, "bin", "vp_launch")
-    raise RuntimeError("no bin/vp_launch on CMAKE_PREFIX_PATH")
 
 
 def rows(path):
@@ -89,8 +83,7 @@ class Sowing(unittest.TestCase):
 
     def test_run_ends_by_itself_and_its_topics_arrive(self):
         self.assertEqual(self.rc, 0, self.text[-3000:])
-        lines = [l for l in self.text.splitlines() if l.strip()]
-        self.assertEqual(lines[-1], "run complete: outputs in " + self.out)
+        self.assertEqual(last_line(self.text), "run complete: outputs in " + self.out)
         self.assertGreater(len(self.wrench_msgs), 1000)
         self.assertEqual([b.name for b in self.wrench_msgs[0].bodies],
                          ["furrower", "left_disc", "right_disc", "press_wheel", "seed_tube"])
