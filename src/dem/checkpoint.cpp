@@ -12,7 +12,7 @@ namespace vp::dem {
 namespace {
 
 constexpr char kMagic[9] = "VPDEMCKP";
-constexpr std::uint32_t kVersion = 2;  // 2: several contacts per particle-wall group
+constexpr std::uint32_t kVersion = 3;  // 2: several contacts per particle-wall group; 3: sleep
 
 void put_settings(BinaryWriter& w, const SimulationSettings& s) {
   w.put(s.domain_min);
@@ -24,6 +24,12 @@ void put_settings(BinaryWriter& w, const SimulationSettings& s) {
   w.put<std::uint8_t>(s.allow_large_time_step);
   w.put<std::int32_t>(s.threads);
   w.put<std::uint64_t>(s.parallel_min_particles);
+  w.put<std::uint8_t>(s.sleep.enabled);
+  w.put(s.sleep.speed);
+  w.put(s.sleep.time);
+  w.put(s.sleep.wake_distance);
+  w.put(s.sleep.wake_speed);
+  w.put<std::int32_t>(s.sleep.check_interval);
 }
 
 SimulationSettings get_settings(BinaryReader& r) {
@@ -37,6 +43,12 @@ SimulationSettings get_settings(BinaryReader& r) {
   s.allow_large_time_step = r.get<std::uint8_t>() != 0;
   s.threads = r.get<std::int32_t>();
   s.parallel_min_particles = r.get<std::uint64_t>();
+  s.sleep.enabled = r.get<std::uint8_t>() != 0;
+  s.sleep.speed = r.get<double>();
+  s.sleep.time = r.get<double>();
+  s.sleep.wake_distance = r.get<double>();
+  s.sleep.wake_speed = r.get<double>();
+  s.sleep.check_interval = r.get<std::int32_t>();
   return s;
 }
 
@@ -84,7 +96,11 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put_vector(p.id);
   w.put_vector(p.clump);
   w.put_vector(p.body_offset);
+  w.put_vector(p.awake);
+  w.put_vector(p.rest_time);
   w.put_vector(position_at_build_);
+  w.put_vector(evaluate_);
+  w.put_vector(retiring_);
   const ClumpStore& c = clumps_;
   w.put_vector(c.position);
   w.put_vector(c.orientation);
@@ -95,6 +111,8 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put_vector(c.mass);
   w.put_vector(c.inertia);
   w.put_vector(c.alive);
+  w.put_vector(c.awake);
+  w.put_vector(c.rest_time);
   w.put_vector(c.member_offset);
   w.put_vector(c.member);
   w.put<std::uint64_t>(bodies_.size());
@@ -132,6 +150,9 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put(time_);
   w.put(next_id_);
   w.put(lost_);
+  w.put(retired_);
+  w.put(retiring_count_);
+  w.put(steps_);
   w.put(wall_builds_);
   w.put(wall_build_drift_);
   w.put(builds_);
@@ -160,7 +181,11 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   p.id = r.get_vector<std::int64_t>();
   p.clump = r.get_vector<std::int32_t>();
   p.body_offset = r.get_vector<Vec3>();
+  p.awake = r.get_vector<std::uint8_t>();
+  p.rest_time = r.get_vector<double>();
   sim.position_at_build_ = r.get_vector<Vec3>();
+  sim.evaluate_ = r.get_vector<std::uint8_t>();
+  sim.retiring_ = r.get_vector<std::uint8_t>();
   ClumpStore& c = sim.clumps_;
   c.position = r.get_vector<Vec3>();
   c.orientation = r.get_vector<Eigen::Quaterniond>();
@@ -171,6 +196,8 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   c.mass = r.get_vector<double>();
   c.inertia = r.get_vector<Vec3>();
   c.alive = r.get_vector<char>();
+  c.awake = r.get_vector<char>();
+  c.rest_time = r.get_vector<double>();
   c.member_offset = r.get_vector<std::int64_t>();
   c.member = r.get_vector<std::int32_t>();
   const auto bodies = r.get<std::uint64_t>();
@@ -214,6 +241,9 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   sim.time_ = r.get<double>();
   sim.next_id_ = r.get<std::int64_t>();
   sim.lost_ = r.get<std::int64_t>();
+  sim.retired_ = r.get<std::int64_t>();
+  sim.retiring_count_ = r.get<std::int64_t>();
+  sim.steps_ = r.get<std::int64_t>();
   sim.wall_builds_ = r.get<std::int64_t>();
   sim.wall_build_drift_ = r.get<double>();
   sim.builds_ = r.get<std::int64_t>();
@@ -223,13 +253,19 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   r.finish();
   // Sizes that must agree, so a consistent-looking but wrong file cannot index out of range.
   const std::size_t n = p.position.size();
-  for (std::size_t len :
-       {p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
-        p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.material.size(), p.id.size(),
-        p.clump.size(), p.body_offset.size(), sim.position_at_build_.size()})
+  for (std::size_t len : {p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(),
+                          p.radius.size(), p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(),
+                          p.material.size(), p.id.size(), p.clump.size(), p.body_offset.size(),
+                          p.awake.size(), p.rest_time.size(), sim.position_at_build_.size()})
     if (len != n) r.fail("particle arrays of different lengths");
+  if (sim.retiring_.size() > n) r.fail("retiring flags beyond the particles");
+  const std::size_t nc = c.position.size();
+  for (std::size_t len : {c.orientation.size(), c.velocity.size(), c.angular_momentum.size(),
+                          c.force.size(), c.torque.size(), c.mass.size(), c.inertia.size(),
+                          c.alive.size(), c.awake.size(), c.rest_time.size()})
+    if (len != nc) r.fail("clump arrays of different lengths");
   if (!sim.needs_build_ &&
-      (nl.offset.size() != n + 1 || nl.split.size() != n ||
+      (nl.offset.size() != n + 1 || nl.split.size() != n || sim.evaluate_.size() != n ||
        nl.history.size() != nl.partner.size() || nl.active.size() != nl.partner.size() ||
        nl.range.size() != std::size_t(settings.threads) + 1))
     r.fail("neighbour list does not match the particles");

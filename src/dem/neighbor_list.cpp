@@ -66,13 +66,20 @@ void NeighborList::build(const ParticleStore& p, const CellGrid& grid,
   history.resize(partner.size());
   active.assign(partner.size(), 0);
 
-  // Thread ranges of about equal entry counts (at least one particle each where possible).
+  partition(std::vector<std::uint8_t>(n, 1), threads);
+}
+
+void NeighborList::partition(const std::vector<std::uint8_t>& evaluate, int threads) {
+  const std::int32_t n = std::int32_t(offset.size()) - 1;
+  std::vector<std::int64_t> work(n + 1, 0);
+  for (std::int32_t i = 0; i < n; ++i)
+    work[i + 1] = work[i] + (evaluate[i] ? offset[i + 1] - offset[i] : 0);
+  // Thread ranges of about equal work (at least one particle each where possible).
   range.assign(threads + 1, n);
   range[0] = 0;
   for (int t = 1; t < threads; ++t) {
-    const std::int64_t target = offset[n] * t / threads;
-    range[t] =
-        std::int32_t(std::lower_bound(offset.begin(), offset.end(), target) - offset.begin());
+    const std::int64_t target = work[n] * t / threads;
+    range[t] = std::int32_t(std::lower_bound(work.begin(), work.end(), target) - work.begin());
     range[t] = std::max(range[t], range[t - 1]);
   }
   split.resize(n);

@@ -17,6 +17,8 @@ void ParticleStore::push_back(const Vec3& x, const Vec3& v, const Vec3& w, doubl
   id.push_back(pid);
   clump.push_back(-1);
   body_offset.push_back(Vec3::Zero());
+  awake.push_back(1);
+  rest_time.push_back(0.0);
 }
 
 namespace {
@@ -42,6 +44,8 @@ void ParticleStore::permute(const std::vector<std::int32_t>& new_to_old) {
   gather(id, new_to_old);
   gather(clump, new_to_old);
   gather(body_offset, new_to_old);
+  gather(awake, new_to_old);
+  gather(rest_time, new_to_old);
 }
 
 }  // namespace vp::dem

@@ -87,6 +87,21 @@ Simulation::Simulation(const MaterialTable& materials, const SimulationSettings&
   require(s.threads >= 1 && s.threads <= 1024,
           "threads " + std::to_string(s.threads) + " must be in [1, 1024]");
   require(s.gravity.allFinite(), "gravity must be finite");
+  if (s.sleep.enabled) {
+    const SleepSettings& z = s.sleep;
+    require(std::isfinite(z.speed) && z.speed > 0,
+            "sleep speed " + num(z.speed) + " m/s must be in (0, inf)");
+    require(std::isfinite(z.time) && z.time >= 0,
+            "sleep time " + num(z.time) + " s must be in [0, inf)");
+    require(std::isfinite(z.wake_distance) && z.wake_distance >= 0,
+            "sleep wake_distance " + num(z.wake_distance) + " m must be in [0, inf)");
+    require(std::isfinite(z.wake_speed) && z.wake_speed >= z.speed,
+            "sleep wake_speed " + num(z.wake_speed) + " m/s must be in [speed = " + num(z.speed) +
+                ", inf)");
+    require(z.check_interval >= 1 && z.check_interval <= 1000000,
+            "sleep check_interval " + std::to_string(z.check_interval) +
+                " steps must be in [1, 1000000]");
+  }
   n_materials_ = materials_.size();
   batches_.resize(2 * s.threads);
   coefficients_.resize(n_materials_ * n_materials_);
@@ -148,6 +163,8 @@ int Simulation::add_clump(const std::vector<Vec3>& offsets, const std::vector<do
   clumps_.mass.push_back(mass);
   clumps_.inertia.push_back(principal_inertia);
   clumps_.alive.push_back(1);
+  clumps_.awake.push_back(1);
+  clumps_.rest_time.push_back(0.0);
   for (std::size_t k = 0; k < offsets.size(); ++k) {
     const Vec3 arm = r * offsets[k];
     particles_.push_back(x + arm, v + w.cross(arm), w, radii[k], mass, material, next_id_++);
@@ -268,7 +285,8 @@ void Simulation::rebuild() {
     const std::int32_t c = particles_.clump[i];
     // A clump stays whole: its members go with its centre of mass (clamped into the grid).
     const bool inside = c < 0 ? in_domain(x) : (clumps_.alive[c] && x.allFinite());
-    cell[i] = inside ? grid_.index_of(x) : -1;
+    const bool retiring = std::size_t(i) < retiring_.size() && retiring_[i];
+    cell[i] = inside && !retiring ? grid_.index_of(x) : -1;
   }
   cell_start_.assign(grid_.count() + 1, 0);
   for (std::int32_t i = 0; i < n; ++i)
@@ -280,7 +298,10 @@ void Simulation::rebuild() {
     for (std::int32_t i = 0; i < n; ++i)
       if (cell[i] >= 0) new_to_old[fill[cell[i]]++] = i;
   }
-  lost_ += n - std::int64_t(new_to_old.size());
+  lost_ += n - std::int64_t(new_to_old.size()) - retiring_count_;
+  retired_ += retiring_count_;
+  retiring_count_ = 0;
+  retiring_.clear();
   particles_.permute(new_to_old);
   index_clump_members();
 
@@ -294,6 +315,7 @@ void Simulation::rebuild() {
 
   position_at_build_ = particles_.position;
   parallel_ = settings_.threads > 1 && particles_.size() >= settings_.parallel_min_particles;
+  refresh_evaluation();
   ++builds_;
   needs_build_ = false;
 }
@@ -412,12 +434,16 @@ void Simulation::pair_contacts(std::int32_t first, std::int32_t last, bool bound
   NeighborList& nl = neighbors_;
   const double* x = p.position.data()->data();
   const double* rad = p.radius.data();
+  const std::uint8_t* awake = p.awake.data();
   for (std::int32_t i = first; i < last; ++i) {
+    if (!evaluate_[i]) continue;  // asleep among sleepers
     const std::int64_t k0 = boundary ? nl.split[i] : nl.offset[i];
     const std::int64_t k1 = boundary ? nl.offset[i + 1] : nl.split[i];
     const int mi = p.material[i] * n_materials_;
+    const bool i_awake = awake[i];
     for (std::int64_t k = k0; k < k1; ++k) {
       const std::int32_t j = nl.partner[k];
+      if (!i_awake && !awake[j]) continue;  // two sleepers: nothing changes
       const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1],
                    dz = x[3 * i + 2] - x[3 * j + 2];
       const double rsum = rad[i] + rad[j];
@@ -445,6 +471,7 @@ void Simulation::gather_wall(std::int64_t gi, ContactBatch& hm, ContactBatch& ee
                              Vec3* angular_impulse, WallHit* scratch) {
   WallContactList::Group& g = walls_.groups[gi];
   const std::int32_t i = g.particle;
+  if (!particles_.awake[i]) return;  // a sleeper's wall contacts stay as they were
   const MeshBody& body = bodies_[g.body];
   const Vec3& x = particles_.position[i];
   const double r = particles_.radius[i];
@@ -584,7 +611,7 @@ double Simulation::kick_drift(bool close_previous) {
                                                                     : bad) \
     num_threads(settings_.threads) if (parallel_)
   for (std::int64_t i = 0; i < n; ++i) {
-    if (p.clump[i] < 0) {  // clump members were moved with their clump
+    if (p.clump[i] < 0 && p.awake[i]) {  // clump members were moved with their clump
       const Vec3 dv = half * (p.force[i] * p.inv_mass[i] + g);
       const Vec3 dw = (half * p.inv_inertia[i]) * p.torque[i];
       Vec3 v = p.velocity[i] + dv, w = p.omega[i] + dw;
@@ -621,7 +648,7 @@ bool Simulation::kick() {
                                                     : bad) \
     num_threads(settings_.threads) if (parallel_)
   for (std::int64_t i = 0; i < n; ++i) {
-    if (p.clump[i] >= 0) continue;
+    if (p.clump[i] >= 0 || !p.awake[i]) continue;
     const Vec3 v = p.velocity[i] + half * (p.force[i] * p.inv_mass[i] + g);
     const Vec3 w = p.omega[i] + (half * p.inv_inertia[i]) * p.torque[i];
     if (!std::isfinite(v.sum() + w.sum())) {
@@ -674,7 +701,7 @@ bool Simulation::clump_kick_drift() {
   const double dt = settings_.time_step, half = 0.5 * dt;
   bool bad = false;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    if (!c.alive[k]) continue;
+    if (!c.alive[k] || !c.awake[k]) continue;
     const Vec3 v = c.velocity[k] + half * (c.force[k] / c.mass[k] + settings_.gravity);
     const Vec3 l = c.angular_momentum[k] + half * c.torque[k];
     const Vec3 x = c.position[k] + dt * v;
@@ -713,7 +740,7 @@ bool Simulation::clump_kick() {
   const double half = 0.5 * settings_.time_step;
   bool bad = false;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    if (!c.alive[k]) continue;
+    if (!c.alive[k] || !c.awake[k]) continue;
     const Vec3 v = c.velocity[k] + half * (c.force[k] / c.mass[k] + settings_.gravity);
     const Vec3 l = c.angular_momentum[k] + half * c.torque[k];
     if (!std::isfinite(v.sum() + l.sum())) {
@@ -744,6 +771,7 @@ void Simulation::step(std::int64_t steps) {
   // The closing half kick of each step but the last is done in the next step's first pass over
   // the particles (one pass less per step; the velocities between steps are not observable).
   for (std::int64_t s = 0; s < steps; ++s) {
+    if (settings_.sleep.enabled && steps_ % settings_.sleep.check_interval == 0) update_sleep();
     const double moved = kick_drift(s > 0);
     double body_move = 0.0;
     for (MeshBody& b : bodies_) {
@@ -766,6 +794,7 @@ void Simulation::step(std::int64_t steps) {
     compute_forces(true);
     sum_clump_forces();
     time_ += settings_.time_step;
+    ++steps_;
     if (clump_kick()) throw_non_finite();
   }
   if (steps > 0 && kick()) throw_non_finite();

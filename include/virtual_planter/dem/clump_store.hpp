@@ -29,7 +29,9 @@ struct ClumpStore {
   std::vector<Vec3> torque;                     // N*m about the centre of mass
   std::vector<double> mass;                     // kg
   std::vector<Vec3> inertia;                    // kg m^2, principal moments (body frame)
-  std::vector<char> alive;                      // 0: left the domain
+  std::vector<char> alive;                      // 0: left the domain, or retired
+  std::vector<char> awake;                      // 0: asleep (sleep_settings.hpp)
+  std::vector<double> rest_time;                // s at rest so far
   // Member particle slots of each clump (CSR), rebuilt whenever particles are reordered.
   std::vector<std::int64_t> member_offset;
   std::vector<std::int32_t> member;

@@ -31,6 +31,11 @@ struct NeighborList {
   void build(const ParticleStore& p, const CellGrid& grid,
              const std::vector<std::int64_t>& cell_start, double skin, int threads);
 
+  // Thread ranges of about equal numbers of the entries that are evaluated (those of particles
+  // with evaluate[i] != 0; build() calls it with every particle evaluated), and the split of
+  // every list at its range's end.
+  void partition(const std::vector<std::uint8_t>& evaluate, int threads);
+
   // Copies the history of `old` (built on the previous slot order) onto the pairs of this list;
   // new_to_old maps this list's slots to the old slots. A pair found under the other particle
   // of the old list gets the negated tangential spring (the spring is i's relative to j).

@@ -26,6 +26,8 @@ struct ParticleStore {
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> clump;  // owning clump (clump_store.hpp), -1 for a free sphere
   std::vector<Vec3> body_offset;    // m, member centre in the clump's body frame
+  std::vector<std::uint8_t> awake;  // 0: asleep (sleep_settings.hpp), 1 otherwise
+  std::vector<double> rest_time;    // s at rest so far (sleep_settings.hpp)
 
   std::size_t size() const { return position.size(); }
   // Appends a free sphere (clump -1).

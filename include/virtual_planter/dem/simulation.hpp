@@ -23,6 +23,12 @@
 // kOverlapWarningFraction of its radius. The simulation must not be stepped after that error.
 // Particles that leave the domain are removed at the next neighbour build and counted
 // (lost_particles()).
+//
+// Sleeping (settings.sleep, sleep_settings.hpp): particles at rest away from the moving walls
+// are not integrated and their pairs with other sleepers not evaluated; the thread ranges are
+// balanced on the evaluated pairs. With sleep disabled every particle is awake and the results
+// are those of the engine without it, bit for bit. retire_sleeping() removes sleeping particles
+// for good (soil that a machine has left behind at rest).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -38,6 +44,7 @@
 #include "virtual_planter/dem/mesh_body.hpp"
 #include "virtual_planter/dem/neighbor_list.hpp"
 #include "virtual_planter/dem/particle_store.hpp"
+#include "virtual_planter/dem/sleep_settings.hpp"
 #include "virtual_planter/dem/wall_contact_list.hpp"
 
 namespace vp::dem {
@@ -54,6 +61,17 @@ struct SimulationSettings {
   // Below this many particles the threads' ranges run one after the other on one thread (the
   // per-step barriers would cost more than the threads gain); the result is the same bitwise.
   std::size_t parallel_min_particles = 4096;
+  SleepSettings sleep;
+};
+
+// Particles retire_sleeping() removed: free spheres (permanent id, position, radius, material
+// index) and clumps (their indices; the clump keeps its last state in clumps(), alive = 0).
+struct RetiredParticles {
+  std::vector<std::int64_t> id;
+  std::vector<Vec3> position;  // m
+  std::vector<double> radius;  // m
+  std::vector<std::int32_t> material;
+  std::vector<int> clumps;
 };
 
 class Simulation {
@@ -91,8 +109,16 @@ class Simulation {
 
   void step(std::int64_t steps = 1);
 
+  // Removes the sleeping free spheres with position x < x_max and the sleeping clumps whose
+  // centre of mass has x < x_max (all members asleep); they are gone from the next step on, as
+  // if never there (no contact history with them is kept), and counted by retired_particles(),
+  // not as lost. DemError when sleep is not enabled.
+  RetiredParticles retire_sleeping(double x_max);
+  // Particles (spheres, clump members included) awake now; all of them without sleep.
+  std::int64_t awake_count() const;
+
   // Checkpoint of the complete state (settings, materials, particles, clumps, walls, neighbour
-  // lists with every contact history, counters), binary_io.hpp format "VPDEMCKP" version 2.
+  // lists with every contact history, counters), binary_io.hpp format "VPDEMCKP" version 3.
   // A run restarted from it continues bitwise identically to the uninterrupted run (same
   // thread count: it is part of the checkpoint). load_checkpoint throws DemError for a
   // missing, foreign, truncated, corrupt or other-version file.
@@ -115,6 +141,8 @@ class Simulation {
   const WallContactList& wall_contacts() const { return walls_; }
   // Spheres removed for leaving the domain (clump members included).
   std::int64_t lost_particles() const { return lost_; }
+  // Spheres removed by retire_sleeping() (clump members included).
+  std::int64_t retired_particles() const { return retired_ + retiring_count_; }
   std::int64_t neighbor_builds() const { return builds_; }
   // Rebuilds of the wall contact candidates alone (a wall moved, the particles did not).
   std::int64_t wall_builds() const { return wall_builds_; }
@@ -169,6 +197,11 @@ class Simulation {
   // u^T R I^-1 R^T u (u = axis / |axis|, I the principal moments, R the orientation) for a
   // clump member, the largest inverse moment when axis is zero.
   double inverse_inertia(std::int32_t i, const Vec3& axis) const;
+  // The sleep check of sleep_settings.hpp (every check_interval steps); then, when some
+  // particle changed, refresh_evaluation().
+  void update_sleep();
+  // evaluate_[i]: particle i or one of its partners is awake; and the thread ranges on it.
+  void refresh_evaluation();
   void sum_clump_forces();
   void update_members(std::size_t c);
   void index_clump_members();
@@ -184,6 +217,9 @@ class Simulation {
   ParticleStore particles_;
   ClumpStore clumps_;
   std::vector<Vec3> position_at_build_;
+  std::vector<std::uint8_t> evaluate_;  // [slot], see refresh_evaluation
+  std::vector<std::uint8_t> retiring_;  // [slot]: removed at the next rebuild (retire_sleeping)
+  std::vector<std::uint8_t> wake_;      // [slot], scratch of update_sleep
   std::vector<MeshBody> bodies_;
   CellGrid grid_;
   std::vector<std::int64_t> cell_start_;
@@ -193,6 +229,9 @@ class Simulation {
   double time_ = 0.0;
   std::int64_t next_id_ = 0;
   std::int64_t lost_ = 0;
+  std::int64_t retired_ = 0;
+  std::int64_t retiring_count_ = 0;
+  std::int64_t steps_ = 0;  // steps done, for the sleep checks
   std::int64_t builds_ = 0;
   std::int64_t wall_builds_ = 0;
   double wall_build_drift_ = 0.0;  // m, particles' largest drift at the last wall-only build

@@ -1,0 +1,175 @@
+// Simulation's sleeping particles (sleep_settings.hpp) and their retirement.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "virtual_planter/dem/dem_error.hpp"
+#include "virtual_planter/dem/simulation.hpp"
+
+namespace vp::dem {
+
+void Simulation::update_sleep() {
+  const SleepSettings& z = settings_.sleep;
+  ParticleStore& p = particles_;
+  ClumpStore& c = clumps_;
+  const NeighborList& nl = neighbors_;
+  const std::int32_t n = std::int32_t(p.size());
+  std::vector<Eigen::AlignedBox3d> boxes;  // the moving walls, grown by wake_distance
+  for (const MeshBody& b : bodies_) {
+    if (b.velocity.isZero(0.0) && b.omega.isZero(0.0)) continue;
+    Eigen::AlignedBox3d box;
+    for (const Vec3& v : b.world_vertices) box.extend(v);
+    box.min().array() -= z.wake_distance;
+    box.max().array() += z.wake_distance;
+    boxes.push_back(box);
+  }
+  auto near = [&](const Vec3& x) {
+    for (const auto& b : boxes)
+      if (b.contains(x)) return true;
+    return false;
+  };
+  // wake_: bit 0 an awake particle faster than wake_speed, bit 1 a sleeper to wake.
+  constexpr std::uint8_t kFast = 1, kWake = 2;
+  const double fast2 = z.wake_speed * z.wake_speed;
+  wake_.assign(n, 0);
+  for (std::int32_t i = 0; i < n; ++i)
+    if (p.awake[i])
+      wake_[i] = p.velocity[i].squaredNorm() > fast2 ? kFast : 0;
+    else if (near(p.position[i]))
+      wake_[i] = kWake;
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (!evaluate_[i]) continue;  // asleep with sleeping partners only
+    for (std::int64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const std::int32_t j = nl.partner[k];
+      if ((wake_[i] & kFast) && !p.awake[j]) wake_[j] |= kWake;
+      if ((wake_[j] & kFast) && !p.awake[i]) wake_[i] |= kWake;
+    }
+  }
+  bool changed = false;
+  auto wake = [&](std::int32_t i) {
+    p.awake[i] = 1;
+    p.rest_time[i] = 0.0;
+    p.force[i].setZero();  // it lacked its pairs with sleepers: one step of gravity only
+    p.torque[i].setZero();
+  };
+  std::vector<char> clump_wake(c.size(), 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (!(wake_[i] & kWake)) continue;
+    if (p.clump[i] >= 0) {
+      clump_wake[p.clump[i]] = 1;
+    } else {
+      wake(i);
+      changed = true;
+    }
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!clump_wake[k] || !c.alive[k]) continue;
+    c.awake[k] = 1;
+    c.rest_time[k] = 0.0;
+    c.force[k].setZero();
+    c.torque[k].setZero();
+    for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) wake(c.member[m]);
+    changed = true;
+  }
+
+  const double dt_check = z.check_interval * settings_.time_step;
+  const double rest2 = z.speed * z.speed;
+  auto at_rest = [&](std::int32_t i) {
+    const double rim = p.omega[i].norm() * p.radius[i];
+    return p.velocity[i].squaredNorm() < rest2 && rim * rim < rest2;
+  };
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (p.clump[i] >= 0 || !p.awake[i] || (wake_[i] & kWake)) continue;
+    if (near(p.position[i]) || !at_rest(i)) {
+      p.rest_time[i] = 0.0;
+      continue;
+    }
+    p.rest_time[i] += dt_check;
+    if (p.rest_time[i] < z.time) continue;
+    p.awake[i] = 0;
+    p.velocity[i].setZero();
+    p.omega[i].setZero();
+    changed = true;
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.alive[k] || !c.awake[k] || clump_wake[k]) continue;
+    bool rest = true;
+    for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) {
+      const std::int32_t i = c.member[m];
+      rest = rest && !near(p.position[i]) && at_rest(i);
+    }
+    if (!rest) {
+      c.rest_time[k] = 0.0;
+      continue;
+    }
+    c.rest_time[k] += dt_check;
+    if (c.rest_time[k] < z.time) continue;
+    c.awake[k] = 0;
+    c.velocity[k].setZero();
+    c.angular_momentum[k].setZero();
+    for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) {
+      const std::int32_t i = c.member[m];
+      p.awake[i] = 0;
+      p.velocity[i].setZero();
+      p.omega[i].setZero();
+    }
+    changed = true;
+  }
+  if (changed) refresh_evaluation();
+}
+
+void Simulation::refresh_evaluation() {
+  const ParticleStore& p = particles_;
+  const NeighborList& nl = neighbors_;
+  const std::int32_t n = std::int32_t(p.size());
+  evaluate_.assign(p.awake.begin(), p.awake.end());
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (evaluate_[i]) continue;
+    for (std::int64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+      if (p.awake[nl.partner[k]]) {
+        evaluate_[i] = 1;
+        break;
+      }
+  }
+  neighbors_.partition(evaluate_, settings_.threads);
+}
+
+RetiredParticles Simulation::retire_sleeping(double x_max) {
+  if (!settings_.sleep.enabled)
+    throw DemError("retire_sleeping: sleep is not enabled (SimulationSettings::sleep)");
+  ParticleStore& p = particles_;
+  ClumpStore& c = clumps_;
+  RetiredParticles out;
+  retiring_.resize(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.clump[i] >= 0 || p.awake[i] || retiring_[i] || !(p.position[i].x() < x_max)) continue;
+    retiring_[i] = 1;
+    ++retiring_count_;
+    out.id.push_back(p.id[i]);
+    out.position.push_back(p.position[i]);
+    out.radius.push_back(p.radius[i]);
+    out.material.push_back(p.material[i]);
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.alive[k] || c.awake[k] || !(c.position[k].x() < x_max)) continue;
+    c.alive[k] = 0;
+    for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) {
+      retiring_[c.member[m]] = 1;
+      ++retiring_count_;
+    }
+    out.clumps.push_back(int(k));
+  }
+  if (!out.id.empty() || !out.clumps.empty()) {
+    needs_build_ = true;
+    forces_valid_ = false;
+  }
+  return out;
+}
+
+std::int64_t Simulation::awake_count() const {
+  std::int64_t n = 0;
+  for (std::uint8_t a : particles_.awake) n += a;
+  return n;
+}
+
+}  // namespace vp::dem
