@@ -7,9 +7,8 @@
 # Differences, and why: soil 0.15 m deep (the study's bin is 0.82 m high; the tools work 50 mm
 # deep and the deeper soil would only add cost), spheres of 4 mm radius, seeds of the reduced
 # modulus maize_dem (docs/seed_modulus.md) so that the DEM step is 3e-4 s / 15 = 2e-5 s instead
-# of the study's 9e-6 s. About 650,000 spheres: hours on 2 cores until the soil far from the
-# machine stops costing a full particle-step (issue 14, cost control). Entry into the soil and
-# the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
+# of the study's 9e-6 s. About 650,000 spheres in the bin; cost control as in quick.yaml.
+# Entry into the soil and the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
 duration: 5 s
 mbd:
@@ -42,3 +41,6 @@ dem:
   seeds: package://virtual_planter/config/seeds.yaml
   seed_material: maize_dem
   output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4}
+  sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
+          check_interval: 20}
+  stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}

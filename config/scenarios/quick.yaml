@@ -11,6 +11,11 @@
 # cross-section (the machine's tools span 0.28 m and work 50 mm deep), seeds of the reduced
 # modulus material maize_dem (config/materials.yaml; docs/seed_modulus.md) so that the DEM step
 # is 3e-4 s / 8 = 3.75e-5 s (0.04 of the soil's Rayleigh step, 0.29 of the seeds').
+# Cost control (dem.sleep, dem.stream: coupling/dem_side.hpp, dem/sleep_settings.hpp): the DEM
+# holds the soil from 0.1 m (plus the 30 mm wake distance) behind the press wheel to 0.3 m ahead
+# of the share, entering and leaving in 50 mm slabs; soil there that stays within 0.3 mm of its
+# place for 30 ms sleeps. The run costs the machine's length of soil, not the bin's
+# (docs/benchmarks.md: run time per metre for two bin lengths, against the plain run).
 urdf: package://virtual_planter/urdf/planter.urdf
 duration: 3.2 s
 mbd:
@@ -43,3 +48,6 @@ dem:
   seeds: package://virtual_planter/config/seeds.yaml
   seed_material: maize_dem
   output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4}
+  sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
+          check_interval: 20}
+  stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}

@@ -116,6 +116,27 @@ DemCase load_dem(const ConfigNode& n, const std::string& package_root,
       o.get_quantity("seed_state_rate", Dimension::kFrequency, Range::left_open(0.0, 1e5));
   c.cloud_rate = o.get_quantity("cloud_rate", Dimension::kFrequency, Range::left_open(0.0, 1e5));
   c.cloud_stride = int(o.get_int("cloud_stride", 1, 1000000));
+  if (n.has("sleep")) {
+    const ConfigNode z = n.child("sleep");
+    dem::SleepSettings& s = c.sleep;
+    s.enabled = true;
+    s.distance = z.get_quantity("distance", Dimension::kLength, Range::left_open(0.0, 1.0));
+    s.time = z.get_quantity("time", Dimension::kTime, Range::closed(0.0, 100.0));
+    s.wake_distance =
+        z.get_quantity("wake_distance", Dimension::kLength, Range::closed(0.0, 100.0));
+    s.wake_speed = z.get_quantity("wake_speed", Dimension::kVelocity, Range::left_open(0.0, 10.0));
+    s.check_interval = int(z.get_int("check_interval", 1, 1000000));
+  }
+  if (n.has("stream")) {
+    if (!c.sleep.enabled)
+      throw n.error("stream", "needs dem.sleep (only sleeping soil leaves the DEM)");
+    const ConfigNode z = n.child("stream");
+    StreamSettings& s = c.stream;
+    s.enabled = true;
+    s.ahead = z.get_quantity("ahead", Dimension::kLength, Range::closed(0.0, 100.0));
+    s.behind = z.get_quantity("behind", Dimension::kLength, Range::closed(0.0, 100.0));
+    s.slab = z.get_quantity("slab", Dimension::kLength, Range::left_open(0.0, 100.0));
+  }
   return c;
 }
 

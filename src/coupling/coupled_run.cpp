@@ -79,20 +79,52 @@ std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds) {
   return n;
 }
 
+RunSummary run_summary(const DemSide& dem, double wall_time) {
+  const auto seeds = dem.seeds();
+  const dem::Simulation& sim = dem.simulation();
+  RunSummary s;
+  s.spheres = std::int64_t(sim.particles().size());
+  s.bin_spheres = dem.bin_spheres();
+  s.mbd_steps = dem.next_step();
+  s.dem_steps = std::llround(sim.time() / sim.time_step());
+  s.sim_time = sim.time();
+  s.wall_time = wall_time;
+  s.particle_steps = dem.particle_steps();
+  s.awake_particle_steps = dem.awake_particle_steps();
+  s.bed_lost_particles = dem.bed_lost_particles();
+  s.lost_particles = sim.lost_particles();
+  s.retired_particles = sim.retired_particles();
+  s.seeds_released = std::int64_t(seeds.size());
+  s.seeds_landed = landed_seeds(seeds);
+  s.activity = dem.activity();
+  return s;
+}
+
 void write_summary(const std::string& path, const RunSummary& s) {
   std::ofstream out(path);
-  char rate[32], sim[32], wall[32];
-  std::snprintf(rate, sizeof rate, "%.6g", s.wall_time > 0 ? s.particle_steps / s.wall_time : 0.0);
-  std::snprintf(sim, sizeof sim, "%.9g", s.sim_time);
-  std::snprintf(wall, sizeof wall, "%.6g", s.wall_time);
-  out << "{\"spheres\": " << s.spheres << ", \"mbd_steps\": " << s.mbd_steps
-      << ", \"dem_steps\": " << s.dem_steps << ", \"sim_time\": " << sim
-      << ", \"wall_time\": " << wall << ", \"particle_steps\": " << s.particle_steps
-      << ", \"particle_steps_per_s\": " << rate
+  char buf[64];
+  auto g = [&](const char* format, double v) {
+    std::snprintf(buf, sizeof buf, format, v);
+    return std::string(buf);
+  };
+  const double wall = s.wall_time > 0 ? s.wall_time : 0.0;
+  out << "{\"spheres\": " << s.spheres << ", \"bin_spheres\": " << s.bin_spheres
+      << ", \"mbd_steps\": " << s.mbd_steps << ", \"dem_steps\": " << s.dem_steps
+      << ", \"sim_time\": " << g("%.9g", s.sim_time) << ", \"wall_time\": " << g("%.6g", wall)
+      << ", \"particle_steps\": " << s.particle_steps
+      << ", \"particle_steps_per_s\": " << g("%.6g", wall > 0 ? s.particle_steps / wall : 0.0)
+      << ", \"awake_particle_steps\": " << s.awake_particle_steps
+      << ", \"awake_particle_steps_per_s\": "
+      << g("%.6g", wall > 0 ? s.awake_particle_steps / wall : 0.0)
       << ", \"bed_lost_particles\": " << s.bed_lost_particles
       << ", \"lost_particles\": " << s.lost_particles
+      << ", \"retired_particles\": " << s.retired_particles
       << ", \"seeds_released\": " << s.seeds_released << ", \"seeds_landed\": " << s.seeds_landed
-      << "}\n";
+      << ", \"activity\": [";
+  for (std::size_t k = 0; k < s.activity.size(); ++k)
+    out << (k ? ", " : "") << "[" << g("%.6g", s.activity[k].time) << ", " << s.activity[k].spheres
+        << ", " << s.activity[k].awake << ", " << g("%.6g", s.activity[k].wall) << "]";
+  out << "]}\n";
   if (!out) throw CouplingError(path + ": cannot write the run summary");
 }
 

@@ -1,10 +1,13 @@
 #include "virtual_planter/coupling/dem_side.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "virtual_planter/coupling/body_match.hpp"
+#include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/coupling/coupling_error.hpp"
 #include "virtual_planter/dem/material_config.hpp"
 #include "virtual_planter/dem/particle_factory.hpp"
@@ -17,6 +20,7 @@ namespace vp::coupling {
 namespace {
 
 constexpr int kCylinderSegments = 64;
+constexpr double kActivityRate = 20.0;  // Hz of sim time, DemSide::activity()
 
 dem::TriangleMesh shape_mesh(const mbd::CollisionShape& s) {
   dem::TriangleMesh m;
@@ -53,6 +57,7 @@ dem::SimulationSettings settings_of(const DemCase& d) {
   s.time_step = d.time_step;
   s.skin = d.skin;
   s.threads = d.threads;
+  s.sleep = d.sleep;
   return s;
 }
 
@@ -123,7 +128,22 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
   bed.material = soil_;
   const dem::SoilBed soil = dem::cached_bed(c.dem.cache_dir, materials, bed, progress);
   bed_lost_particles_ = soil.lost_particles;
-  dem::add_bed(sim_, soil, soil_);
+  bin_spheres_ = std::int64_t(soil.position.size());
+  stream_ = c.dem.stream;
+  wake_distance_ = c.dem.sleep.wake_distance;
+  if (stream_.enabled) {  // the spheres enter at each step (stream())
+    std::vector<std::size_t> order(soil.position.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return std::make_pair(soil.position[a].x(), a) < std::make_pair(soil.position[b].x(), b);
+    });
+    for (std::size_t i : order) {
+      pending_.push_back(soil.position[i]);
+      pending_radius_.push_back(soil.radius[i]);
+    }
+  } else {
+    dem::add_bed(sim_, soil, soil_);
+  }
   dem::add_bin_walls(sim_, {0.0, -0.5 * bed.width, -bed.depth},
                      {bed.length, 0.5 * bed.width, c.dem.wall_height}, soil_);
   for (const DemBody& b : c.dem.bodies) {
@@ -144,15 +164,60 @@ void DemSide::inject(const SeedReleaseData& r) {
       dem::inject_clump(sim_, templates_[t].clump, materials_.material(mat).density, mat,
                         r.position, r.orientation, r.linear_velocity, r.angular_velocity);
   seeds_.push_back({r.seed, r.shape, clump});
+  gone_seed_.resize(std::size_t(clump) + 1);
+}
+
+void DemSide::stream() {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::AlignedBox3d bodies;  // the contact bodies now
+  for (int b : bodies_)
+    for (const Eigen::Vector3d& v : sim_.bodies()[b].world_vertices) bodies.extend(v);
+  const double front = bodies.max().x() + stream_.ahead;
+  if (front > in_to_ && next_pending_ < pending_.size()) {
+    in_to_ = std::max(in_to_, pending_[next_pending_].x());
+    in_to_ += stream_.slab * std::ceil((front - in_to_) / stream_.slab);
+    const double from = pending_[next_pending_].x();
+    for (; next_pending_ < pending_.size() && pending_[next_pending_].x() < in_to_; ++next_pending_)
+      sim_.add_sphere(pending_[next_pending_], pending_radius_[next_pending_], soil_);
+    // The newest slab is frozen, a fixed face for the soil behind it; the slabs behind it wake
+    // and settle (their contacts are new).
+    sim_.set_frozen_box(Eigen::AlignedBox3d(Eigen::Vector3d(in_to_ - stream_.slab, -inf, -inf),
+                                            Eigen::Vector3d(inf, inf, inf)));
+    sim_.set_sleeping(Eigen::AlignedBox3d(Eigen::Vector3d(std::min(from, woken_to_), -inf, -inf),
+                                          Eigen::Vector3d(in_to_ - stream_.slab, inf, inf)),
+                      false);
+    woken_to_ = in_to_ - stream_.slab;
+  }
+  const double out = bodies.min().x() - wake_distance_ - stream_.behind;
+  if (out < out_to_ + stream_.slab) return;
+  out_to_ = out;
+  sim_.set_sleeping(
+      Eigen::AlignedBox3d(Eigen::Vector3d(-inf, -inf, -inf), Eigen::Vector3d(out, inf, inf)), true);
+  const dem::ClumpStore& cs = sim_.clumps();
+  const dem::RetiredParticles gone = sim_.retire_sleeping(out - stream_.slab);
+  for (std::size_t k = 0; k < gone.id.size(); ++k)
+    if (gone.material[k] == soil_) gone_soil_.push_back(gone.position[k].cast<float>());
+  for (int c : gone.clumps)
+    for (const Seed& seed : seeds_)
+      if (seed.clump == c)
+        gone_seed_[c] = SeedSnapshot{seed.id,
+                                     seed.shape,
+                                     cs.position[c],
+                                     cs.orientation[c],
+                                     Eigen::Vector3d::Zero(),
+                                     Eigen::Vector3d::Zero()};
 }
 
 void DemSide::step_to(std::int64_t target) {
-  particle_steps_ += std::int64_t(sim_.particles().size()) * (target - dem_steps_);
-  sim_.step(target - dem_steps_);
+  const std::int64_t steps = target - dem_steps_;
+  particle_steps_ += std::int64_t(sim_.particles().size()) * steps;
+  awake_particle_steps_ += sim_.awake_count() * steps;
+  sim_.step(steps);
   dem_steps_ = target;
 }
 
 StepWrenches DemSide::advance(const StepStates& s) {
+  const auto start = std::chrono::steady_clock::now();
   const std::string where = "body states of step " + std::to_string(s.step) + ": ";
   if (s.step != next_step_)
     throw CouplingError(where + "expected step " + std::to_string(next_step_) +
@@ -183,6 +248,7 @@ StepWrenches DemSide::advance(const StepStates& s) {
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return std::make_pair(s.releases[a].time, a) < std::make_pair(s.releases[b].time, b);
   });
+  if (stream_.enabled) stream();
   const double dt = sim_.time_step();
   const std::int64_t end = std::llround((s.time + s.duration) / dt);
   sim_.begin_wrench_window();
@@ -194,6 +260,10 @@ StepWrenches DemSide::advance(const StepStates& s) {
     inject(r);
   }
   if (end > dem_steps_) step_to(end);
+  wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (s.step == 0 || due_at(s.time, s.time + s.duration, kActivityRate))
+    activity_.push_back(
+        {s.time + s.duration, std::int64_t(sim_.particles().size()), sim_.awake_count(), wall_});
   StepWrenches w;
   w.step = s.step;
   w.end_time = s.time + s.duration;
@@ -211,21 +281,27 @@ std::vector<SeedSnapshot> DemSide::seeds() const {
   const dem::ClumpStore& cs = sim_.clumps();
   for (const Seed& seed : seeds_) {
     const auto c = std::size_t(seed.clump);
-    if (!cs.alive[c]) continue;
-    out.push_back({seed.id, seed.shape, cs.position[c], cs.orientation[c], cs.velocity[c],
-                   cs.omega(c, cs.orientation[c])});
+    if (gone_seed_[c])
+      out.push_back(*gone_seed_[c]);
+    else if (cs.alive[c])
+      out.push_back({seed.id, seed.shape, cs.position[c], cs.orientation[c], cs.velocity[c],
+                     cs.omega(c, cs.orientation[c])});
   }
   return out;
 }
 
 std::vector<Eigen::Vector3f> DemSide::soil_cloud(int stride) const {
   std::vector<Eigen::Vector3f> out;
-  const dem::ParticleStore& p = sim_.particles();
+  const std::size_t every = std::size_t(std::max(1, stride));
   std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.clump[i] >= 0 || p.material[i] != soil_) continue;
-    if (k++ % std::size_t(std::max(1, stride)) == 0) out.push_back(p.position[i].cast<float>());
-  }
+  auto take = [&](const Eigen::Vector3f& x) {
+    if (k++ % every == 0) out.push_back(x);
+  };
+  for (const Eigen::Vector3f& x : gone_soil_) take(x);
+  const dem::ParticleStore& p = sim_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.clump[i] < 0 && p.material[i] == soil_) take(p.position[i].cast<float>());
+  for (std::size_t i = next_pending_; i < pending_.size(); ++i) take(pending_[i].cast<float>());
   return out;
 }
 

@@ -25,7 +25,7 @@ void put_settings(BinaryWriter& w, const SimulationSettings& s) {
   w.put<std::int32_t>(s.threads);
   w.put<std::uint64_t>(s.parallel_min_particles);
   w.put<std::uint8_t>(s.sleep.enabled);
-  w.put(s.sleep.speed);
+  w.put(s.sleep.distance);
   w.put(s.sleep.time);
   w.put(s.sleep.wake_distance);
   w.put(s.sleep.wake_speed);
@@ -44,7 +44,7 @@ SimulationSettings get_settings(BinaryReader& r) {
   s.threads = r.get<std::int32_t>();
   s.parallel_min_particles = r.get<std::uint64_t>();
   s.sleep.enabled = r.get<std::uint8_t>() != 0;
-  s.sleep.speed = r.get<double>();
+  s.sleep.distance = r.get<double>();
   s.sleep.time = r.get<double>();
   s.sleep.wake_distance = r.get<double>();
   s.sleep.wake_speed = r.get<double>();
@@ -98,6 +98,7 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put_vector(p.body_offset);
   w.put_vector(p.awake);
   w.put_vector(p.rest_time);
+  w.put_vector(p.rest_anchor);
   w.put_vector(position_at_build_);
   w.put_vector(evaluate_);
   w.put_vector(retiring_);
@@ -153,6 +154,8 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put(retired_);
   w.put(retiring_count_);
   w.put(steps_);
+  w.put(Vec3(frozen_.min()));
+  w.put(Vec3(frozen_.max()));
   w.put(wall_builds_);
   w.put(wall_build_drift_);
   w.put(builds_);
@@ -183,6 +186,7 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   p.body_offset = r.get_vector<Vec3>();
   p.awake = r.get_vector<std::uint8_t>();
   p.rest_time = r.get_vector<double>();
+  p.rest_anchor = r.get_vector<Vec3>();
   sim.position_at_build_ = r.get_vector<Vec3>();
   sim.evaluate_ = r.get_vector<std::uint8_t>();
   sim.retiring_ = r.get_vector<std::uint8_t>();
@@ -244,6 +248,8 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   sim.retired_ = r.get<std::int64_t>();
   sim.retiring_count_ = r.get<std::int64_t>();
   sim.steps_ = r.get<std::int64_t>();
+  const Vec3 frozen_min = r.get<Vec3>();
+  sim.frozen_ = Eigen::AlignedBox3d(frozen_min, r.get<Vec3>());
   sim.wall_builds_ = r.get<std::int64_t>();
   sim.wall_build_drift_ = r.get<double>();
   sim.builds_ = r.get<std::int64_t>();
@@ -253,10 +259,11 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   r.finish();
   // Sizes that must agree, so a consistent-looking but wrong file cannot index out of range.
   const std::size_t n = p.position.size();
-  for (std::size_t len : {p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(),
-                          p.radius.size(), p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(),
-                          p.material.size(), p.id.size(), p.clump.size(), p.body_offset.size(),
-                          p.awake.size(), p.rest_time.size(), sim.position_at_build_.size()})
+  for (std::size_t len :
+       {p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
+        p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.material.size(), p.id.size(),
+        p.clump.size(), p.body_offset.size(), p.awake.size(), p.rest_time.size(),
+        p.rest_anchor.size(), sim.position_at_build_.size()})
     if (len != n) r.fail("particle arrays of different lengths");
   if (sim.retiring_.size() > n) r.fail("retiring flags beyond the particles");
   const std::size_t nc = c.position.size();

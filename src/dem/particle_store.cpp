@@ -19,6 +19,7 @@ void ParticleStore::push_back(const Vec3& x, const Vec3& v, const Vec3& w, doubl
   body_offset.push_back(Vec3::Zero());
   awake.push_back(1);
   rest_time.push_back(0.0);
+  rest_anchor.push_back(x);
 }
 
 namespace {
@@ -46,6 +47,7 @@ void ParticleStore::permute(const std::vector<std::int32_t>& new_to_old) {
   gather(body_offset, new_to_old);
   gather(awake, new_to_old);
   gather(rest_time, new_to_old);
+  gather(rest_anchor, new_to_old);
 }
 
 }  // namespace vp::dem

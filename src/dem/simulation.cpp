@@ -89,15 +89,14 @@ Simulation::Simulation(const MaterialTable& materials, const SimulationSettings&
   require(s.gravity.allFinite(), "gravity must be finite");
   if (s.sleep.enabled) {
     const SleepSettings& z = s.sleep;
-    require(std::isfinite(z.speed) && z.speed > 0,
-            "sleep speed " + num(z.speed) + " m/s must be in (0, inf)");
+    require(std::isfinite(z.distance) && z.distance > 0,
+            "sleep distance " + num(z.distance) + " m must be in (0, inf)");
     require(std::isfinite(z.time) && z.time >= 0,
             "sleep time " + num(z.time) + " s must be in [0, inf)");
     require(std::isfinite(z.wake_distance) && z.wake_distance >= 0,
             "sleep wake_distance " + num(z.wake_distance) + " m must be in [0, inf)");
-    require(std::isfinite(z.wake_speed) && z.wake_speed >= z.speed,
-            "sleep wake_speed " + num(z.wake_speed) + " m/s must be in [speed = " + num(z.speed) +
-                ", inf)");
+    require(std::isfinite(z.wake_speed) && z.wake_speed > 0,
+            "sleep wake_speed " + num(z.wake_speed) + " m/s must be in (0, inf)");
     require(z.check_interval >= 1 && z.check_interval <= 1000000,
             "sleep check_interval " + std::to_string(z.check_interval) +
                 " steps must be in [1, 1000000]");

@@ -28,67 +28,63 @@ void Simulation::update_sleep() {
       if (b.contains(x)) return true;
     return false;
   };
-  // wake_: bit 0 an awake particle faster than wake_speed, bit 1 a sleeper to wake.
-  constexpr std::uint8_t kFast = 1, kWake = 2;
-  const double fast2 = z.wake_speed * z.wake_speed;
+  auto frozen = [&](std::int32_t i) {
+    const std::int32_t k = p.clump[i];
+    return frozen_.contains(k < 0 ? p.position[i] : c.position[k]);
+  };
+  // wake_: bit 0 an awake particle that moves (faster than wake_speed, or farther than
+  // `distance` from where its rest began), bit 1 a sleeper to wake.
+  constexpr std::uint8_t kMoving = 1, kWake = 2;
+  const double fast2 = z.wake_speed * z.wake_speed, far2 = z.distance * z.distance;
+  auto moving = [&](std::int32_t i) {
+    return p.velocity[i].squaredNorm() > fast2 ||
+           (p.position[i] - p.rest_anchor[i]).squaredNorm() > far2;
+  };
   wake_.assign(n, 0);
   for (std::int32_t i = 0; i < n; ++i)
     if (p.awake[i])
-      wake_[i] = p.velocity[i].squaredNorm() > fast2 ? kFast : 0;
+      wake_[i] = moving(i) ? kMoving : 0;
     else if (near(p.position[i]))
       wake_[i] = kWake;
   for (std::int32_t i = 0; i < n; ++i) {
     if (!evaluate_[i]) continue;  // asleep with sleeping partners only
     for (std::int64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const std::int32_t j = nl.partner[k];
-      if ((wake_[i] & kFast) && !p.awake[j]) wake_[j] |= kWake;
-      if ((wake_[j] & kFast) && !p.awake[i]) wake_[i] |= kWake;
+      if ((wake_[i] & kMoving) && !p.awake[j]) wake_[j] |= kWake;
+      if ((wake_[j] & kMoving) && !p.awake[i]) wake_[i] |= kWake;
     }
   }
   bool changed = false;
-  auto wake = [&](std::int32_t i) {
-    p.awake[i] = 1;
-    p.rest_time[i] = 0.0;
-    p.force[i].setZero();  // it lacked its pairs with sleepers: one step of gravity only
-    p.torque[i].setZero();
-  };
   std::vector<char> clump_wake(c.size(), 0);
   for (std::int32_t i = 0; i < n; ++i) {
-    if (!(wake_[i] & kWake)) continue;
+    if (!(wake_[i] & kWake) || frozen(i)) continue;
     if (p.clump[i] >= 0) {
       clump_wake[p.clump[i]] = 1;
     } else {
-      wake(i);
+      set_particle_sleeping(i, false);
       changed = true;
     }
   }
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!clump_wake[k] || !c.alive[k]) continue;
-    c.awake[k] = 1;
-    c.rest_time[k] = 0.0;
-    c.force[k].setZero();
-    c.torque[k].setZero();
-    for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) wake(c.member[m]);
+    set_clump_sleeping(k, false);
     changed = true;
   }
 
   const double dt_check = z.check_interval * settings_.time_step;
-  const double rest2 = z.speed * z.speed;
-  auto at_rest = [&](std::int32_t i) {
-    const double rim = p.omega[i].norm() * p.radius[i];
-    return p.velocity[i].squaredNorm() < rest2 && rim * rim < rest2;
+  auto restart = [&](std::int32_t i) {  // the rest begins again from here
+    p.rest_time[i] = 0.0;
+    p.rest_anchor[i] = p.position[i];
   };
   for (std::int32_t i = 0; i < n; ++i) {
     if (p.clump[i] >= 0 || !p.awake[i] || (wake_[i] & kWake)) continue;
-    if (near(p.position[i]) || !at_rest(i)) {
-      p.rest_time[i] = 0.0;
+    if (near(p.position[i]) || (wake_[i] & kMoving)) {
+      restart(i);
       continue;
     }
     p.rest_time[i] += dt_check;
     if (p.rest_time[i] < z.time) continue;
-    p.awake[i] = 0;
-    p.velocity[i].setZero();
-    p.omega[i].setZero();
+    set_particle_sleeping(i, true);
     changed = true;
   }
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -96,26 +92,77 @@ void Simulation::update_sleep() {
     bool rest = true;
     for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) {
       const std::int32_t i = c.member[m];
-      rest = rest && !near(p.position[i]) && at_rest(i);
+      rest = rest && !near(p.position[i]) && !(wake_[i] & kMoving);
     }
     if (!rest) {
       c.rest_time[k] = 0.0;
+      for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m)
+        restart(c.member[m]);
       continue;
     }
     c.rest_time[k] += dt_check;
     if (c.rest_time[k] < z.time) continue;
-    c.awake[k] = 0;
-    c.velocity[k].setZero();
-    c.angular_momentum[k].setZero();
-    for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m) {
-      const std::int32_t i = c.member[m];
-      p.awake[i] = 0;
-      p.velocity[i].setZero();
-      p.omega[i].setZero();
-    }
+    set_clump_sleeping(k, true);
     changed = true;
   }
   if (changed) refresh_evaluation();
+}
+
+void Simulation::set_particle_sleeping(std::int32_t i, bool asleep) {
+  ParticleStore& p = particles_;
+  p.awake[i] = !asleep;
+  p.rest_time[i] = 0.0;
+  p.rest_anchor[i] = p.position[i];
+  if (asleep) {
+    p.velocity[i].setZero();
+    p.omega[i].setZero();
+  } else {  // it lacked its pairs with sleepers: one step of gravity only
+    p.force[i].setZero();
+    p.torque[i].setZero();
+  }
+}
+
+void Simulation::set_clump_sleeping(std::size_t k, bool asleep) {
+  ClumpStore& c = clumps_;
+  c.awake[k] = !asleep;
+  c.rest_time[k] = 0.0;
+  if (asleep) {
+    c.velocity[k].setZero();
+    c.angular_momentum[k].setZero();
+  } else {
+    c.force[k].setZero();
+    c.torque[k].setZero();
+  }
+  for (std::int64_t m = c.member_offset[k]; m < c.member_offset[k + 1]; ++m)
+    set_particle_sleeping(c.member[m], asleep);
+}
+
+std::int64_t Simulation::set_sleeping(const Eigen::AlignedBox3d& box, bool asleep) {
+  if (!settings_.sleep.enabled)
+    throw DemError("set_sleeping: sleep is not enabled (SimulationSettings::sleep)");
+  if (needs_build_) index_clump_members();  // clumps added since the last build
+  ParticleStore& p = particles_;
+  ClumpStore& c = clumps_;
+  std::int64_t changed = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.clump[i] < 0 && bool(p.awake[i]) == asleep && box.contains(p.position[i])) {
+      set_particle_sleeping(std::int32_t(i), asleep);
+      ++changed;
+    }
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c.alive[k] && bool(c.awake[k]) == asleep && box.contains(c.position[k])) {
+      set_clump_sleeping(k, asleep);
+      changed += c.member_offset[k + 1] - c.member_offset[k];
+    }
+  if (changed > 0 && !needs_build_) refresh_evaluation();
+  return changed;
+}
+
+void Simulation::set_frozen_box(const Eigen::AlignedBox3d& box) {
+  if (!settings_.sleep.enabled)
+    throw DemError("set_frozen_box: sleep is not enabled (SimulationSettings::sleep)");
+  frozen_ = box;
+  if (!box.isEmpty()) set_sleeping(box, true);
 }
 
 void Simulation::refresh_evaluation() {

@@ -115,17 +115,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   cloud_pub.publish(
       vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), dem.simulation().time()));
   markers_pub.publish(vp::ros_io::seed_markers(seeds, dem.simulation().time()));
-  vp::coupling::RunSummary summary;
-  summary.spheres = std::int64_t(dem.simulation().particles().size());
-  summary.mbd_steps = steps;
-  summary.dem_steps = steps * c.dem.steps_per_mbd_step;
-  summary.sim_time = dem.simulation().time();
-  summary.wall_time = (ros::WallTime::now() - start).toSec();
-  summary.particle_steps = dem.particle_steps();
-  summary.bed_lost_particles = dem.bed_lost_particles();
-  summary.lost_particles = dem.simulation().lost_particles();
-  summary.seeds_released = std::int64_t(seeds.size());
-  summary.seeds_landed = vp::coupling::landed_seeds(seeds);
+  const vp::coupling::RunSummary summary =
+      vp::coupling::run_summary(dem, (ros::WallTime::now() - start).toSec());
   vp::coupling::write_summary(p.output_dir + "/summary.json", summary);
   ROS_INFO("dem_node: %lld seeds released, %lld landed; wrote %s/summary.json%s",
            static_cast<long long>(summary.seeds_released),

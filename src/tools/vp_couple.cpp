@@ -1,12 +1,15 @@
-// vp_couple CASE.yaml [--output DIR] [--package-root DIR]
+// vp_couple CASE.yaml [--output DIR] [--package-root DIR] [--plain] [--bed-seed N]
 // Runs a coupled DEM-MBD case in one process (coupled_run.hpp), the same problem the ROS nodes
 // run over topics: the DEM time step at start (coupled_case.hpp), progress on the console, the
 // lost particles of the bed making and of the run at the end (lost_particles.hpp),
 // DIR/coupling.csv (every body's state and wrench per step), DIR/seeds.csv (with dem.seeds: every
-// seed's trajectory at dem.output.seed_state_rate, coupled_run.hpp) and DIR/inputs/. Exit 1 with
-// the error for bad input.
+// seed's trajectory at dem.output.seed_state_rate, coupled_run.hpp), DIR/summary.json and
+// DIR/inputs/. --plain runs the case without its cost control (dem.sleep and dem.stream: the whole
+// bed, every particle awake), --bed-seed the bed of another random seed (dem.bed.seed), both for
+// comparisons (scripts/compare_cost_control.py). Exit 1 with the error for bad input.
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -17,14 +20,20 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
-  const std::string usage = "usage: vp_couple CASE.yaml [--output DIR] [--package-root DIR]\n";
-  std::string case_path, output = "output/couple", root = VP_PACKAGE_ROOT;
+  const std::string usage =
+      "usage: vp_couple CASE.yaml [--output DIR] [--package-root DIR] [--plain] [--bed-seed N]\n";
+  std::string case_path, output = "output/couple", root = VP_PACKAGE_ROOT, bed_seed;
+  bool plain = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--output" && k + 1 < argc) {
       output = argv[++k];
     } else if (a == "--package-root" && k + 1 < argc) {
       root = argv[++k];
+    } else if (a == "--plain") {
+      plain = true;
+    } else if (a == "--bed-seed" && k + 1 < argc) {
+      bed_seed = argv[++k];
     } else if (case_path.empty() && a.rfind("--", 0) != 0) {
       case_path = a;
     } else {
@@ -40,10 +49,22 @@ int main(int argc, char** argv) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-    const vp::coupling::CoupledCase c = vp::coupling::load_case_file(case_path, root);
+    vp::coupling::CoupledCase c = vp::coupling::load_case_file(case_path, root);
+    if (plain) c.dem.sleep.enabled = c.dem.stream.enabled = false;
+    if (!bed_seed.empty()) {
+      const std::size_t end = bed_seed.find_first_not_of("0123456789");
+      if (bed_seed.empty() || end != std::string::npos || bed_seed.size() > 9)
+        throw std::runtime_error("--bed-seed " + bed_seed + ": a whole number in [0, 999999999]");
+      c.dem.bed.seed = std::stoull(bed_seed);
+    }
     std::cout << vp::coupling::time_step_line(c) << "\n";
     const std::string urdf = vp::config::read_text_file(c.urdf_file);
     vp::coupling::save_inputs(output, vp::config::read_text_file(case_path), urdf, c);
+    {  // what the case file does not say
+      std::ofstream options(fs::path(output) / "inputs" / "vp_couple_options.txt");
+      options << (plain ? "--plain\n" : "")
+              << (bed_seed.empty() ? "" : "--bed-seed " + bed_seed + "\n");
+    }
     vp::coupling::MbdSide mbd(c, urdf, c.urdf_file, root);
     vp::coupling::DemSide dem(c, vp::mbd::collision_shapes(urdf, c.urdf_file, root),
                               [&](const std::string& line) { std::cout << "  " << line << "\n"; });
@@ -64,12 +85,14 @@ int main(int argc, char** argv) {
                   << std::endl;
       }
     });
+    vp::coupling::write_summary((fs::path(output) / "summary.json").string(),
+                                vp::coupling::run_summary(dem, elapsed() - t_start));
     std::cout << "coupled run: " << mbd.step_count() << " steps, "
               << dem.simulation().particles().size() << " spheres, coupling loop "
               << elapsed() - t_start << " s, " << dem.simulation().neighbor_builds()
               << " neighbour builds, " << dem.simulation().wall_builds()
               << " wall-list builds; wrote " << output << "/coupling.csv"
-              << (seeds ? ", seeds.csv" : "") << " and inputs/\n"
+              << (seeds ? ", seeds.csv" : "") << ", summary.json and inputs/\n"
               << vp::dem::lost_particles_line("bed making", dem.bed_lost_particles()) << "\n"
               << vp::dem::lost_particles_line("coupled run", dem.simulation().lost_particles())
               << "\n";

@@ -436,12 +436,18 @@ TEST(RunOutputs, SeedRecordSummaryAndLandedSeeds) {
   s.particle_steps = 160;
   s.seeds_released = 2;
   s.seeds_landed = 1;
+  s.bin_spheres = 9;
+  s.awake_particle_steps = 40;
+  s.retired_particles = 3;
+  s.activity = {{0.0003, 10, 8, 0.5}, {0.0006, 10, 4, 2.0}};
   vp::coupling::write_summary(dir + "/summary.json", s);
   EXPECT_EQ(read_text(dir + "/summary.json"),
-            "{\"spheres\": 10, \"mbd_steps\": 2, \"dem_steps\": 16, \"sim_time\": 0.0006, "
-            "\"wall_time\": 2, \"particle_steps\": 160, \"particle_steps_per_s\": 80, "
-            "\"bed_lost_particles\": 0, \"lost_particles\": 0, \"seeds_released\": 2, "
-            "\"seeds_landed\": 1}\n");
+            "{\"spheres\": 10, \"bin_spheres\": 9, \"mbd_steps\": 2, \"dem_steps\": 16, "
+            "\"sim_time\": 0.0006, \"wall_time\": 2, \"particle_steps\": 160, "
+            "\"particle_steps_per_s\": 80, \"awake_particle_steps\": 40, "
+            "\"awake_particle_steps_per_s\": 20, \"bed_lost_particles\": 0, \"lost_particles\": 0, "
+            "\"retired_particles\": 3, \"seeds_released\": 2, \"seeds_landed\": 1, "
+            "\"activity\": [[0.0003, 10, 8, 0.5], [0.0006, 10, 4, 2]]}\n");
   EXPECT_THROW(vp::coupling::SeedRecord("/nonexistent/dir/seeds.csv"), CouplingError);
   EXPECT_TRUE(vp::coupling::due_at(0.019, 0.021, 50.0));
   EXPECT_FALSE(vp::coupling::due_at(0.021, 0.039, 50.0));

@@ -40,7 +40,7 @@ SimulationSettings sleep_settings(int threads = 1) {
   s.threads = threads;
   s.parallel_min_particles = 0;
   s.sleep.enabled = true;
-  s.sleep.speed = 0.01;
+  s.sleep.distance = 1e-5;
   s.sleep.time = 0.02;
   s.sleep.wake_distance = 0.005;
   s.sleep.wake_speed = 0.02;
@@ -240,10 +240,10 @@ TEST(Sleep, BadSettingsAreRefused) {
     }
     return std::string("nothing thrown");
   };
-  EXPECT_EQ(error([](SimulationSettings& s) { s.sleep.speed = 0; }),
-            "sleep speed 0 m/s must be in (0, inf)");
-  EXPECT_EQ(error([](SimulationSettings& s) { s.sleep.wake_speed = 0.005; }),
-            "sleep wake_speed 0.005 m/s must be in [speed = 0.01, inf)");
+  EXPECT_EQ(error([](SimulationSettings& s) { s.sleep.distance = 0; }),
+            "sleep distance 0 m must be in (0, inf)");
+  EXPECT_EQ(error([](SimulationSettings& s) { s.sleep.wake_speed = -1; }),
+            "sleep wake_speed -1 m/s must be in (0, inf)");
   EXPECT_EQ(error([](SimulationSettings& s) { s.sleep.check_interval = 0; }),
             "sleep check_interval 0 steps must be in [1, 1000000]");
   EXPECT_EQ(

@@ -33,3 +33,6 @@ dem:
   seeds: package://virtual_planter/config/seeds.yaml
   seed_material: maize_dem
   output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 1}
+  sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
+          check_interval: 20}
+  stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}

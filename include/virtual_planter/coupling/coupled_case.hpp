@@ -33,6 +33,11 @@
 //     seeds: package://virtual_planter/config/seeds.yaml           # optional: seed shapes
 //     seed_material: maize_dem              # optional: instead of the seeds file's material
 //     output: {seed_state_rate: 50 Hz, cloud_rate: 10 Hz, cloud_stride: 4}
+//     sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
+//             check_interval: 20}           # optional: soil at rest away from the moving
+//                                           # bodies sleeps (dem/sleep_settings.hpp)
+//     stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}   # optional, needs sleep: only the
+//                                           # soil near the machine is in the DEM (dem_side.hpp)
 //
 // Paths: "package://virtual_planter/<p>" is <package_root>/<p>, absolute paths stay, other
 // paths are relative to base_dir (the case file's folder; the package root for parameters).
@@ -87,6 +92,16 @@ struct MbdCase {
   std::optional<MeterCase> seed_meter;
 };
 
+// dem.stream (dem_side.hpp): the bed's spheres enter the DEM `ahead` m before the contact
+// bodies' front, in slabs of `slab` m along x; what lies more than the sleep wake_distance +
+// `behind` m behind their rear is put to sleep, and a slab further behind leaves the DEM.
+struct StreamSettings {
+  bool enabled = false;
+  double ahead = 0.3;    // m
+  double behind = 0.05;  // m
+  double slab = 0.05;    // m
+};
+
 struct DemBody {
   std::string link;
   std::string material;
@@ -110,6 +125,8 @@ struct DemCase {
   double seed_state_rate = 0.0;  // Hz of sim time
   double cloud_rate = 0.0;       // Hz of sim time
   int cloud_stride = 1;          // every n-th soil sphere in the cloud
+  dem::SleepSettings sleep;      // enabled when dem.sleep is given
+  StreamSettings stream;         // enabled when dem.stream is given
 };
 
 struct CoupledCase {

@@ -67,20 +67,27 @@ class SeedRecord {
 
 // The end-of-run summary (summary.json): sizes, cost and outcome of a coupled run.
 struct RunSummary {
-  std::int64_t spheres = 0;  // DEM spheres at the end (seed clump members included)
+  std::int64_t spheres = 0;      // DEM spheres at the end (seed clump members included)
+  std::int64_t bin_spheres = 0;  // soil spheres of the whole bin (dem_side.hpp, dem.stream)
   std::int64_t mbd_steps = 0;
   std::int64_t dem_steps = 0;
-  double sim_time = 0.0;            // s
-  double wall_time = 0.0;           // s of the coupling loop
-  std::int64_t particle_steps = 0;  // sum over DEM steps of the spheres integrated
+  double sim_time = 0.0;                  // s
+  double wall_time = 0.0;                 // s of the coupling loop
+  std::int64_t particle_steps = 0;        // sum over DEM steps of the spheres in the DEM
+  std::int64_t awake_particle_steps = 0;  // the same of the spheres awake (dem.sleep)
   std::int64_t bed_lost_particles = 0;
   std::int64_t lost_particles = 0;
+  std::int64_t retired_particles = 0;  // left the DEM asleep (dem.stream)
   std::int64_t seeds_released = 0;
   std::int64_t seeds_landed = 0;  // at rest (speed < 0.05 m/s) below the original surface z = 0
+  std::vector<DemSide::Activity> activity;  // spheres in the DEM and awake over time
 };
+// The summary of `dem`'s run so far: wall_time s of the coupling loop.
+RunSummary run_summary(const DemSide& dem, double wall_time);
 // Seeds of `seeds` that have landed (as counted in RunSummary::seeds_landed).
 std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds);
-// Writes `s` as one JSON object (keys as the members, plus particle_steps_per_s) to `path`.
+// Writes `s` as one JSON object (keys as the members, activity as [time, spheres, awake, wall]
+// rows, plus particle_steps_per_s and awake_particle_steps_per_s) to `path`.
 void write_summary(const std::string& path, const RunSummary& s);
 
 // Whether an output at `rate` Hz of sim time falls in (t0, t1]: floor(t1 rate) > floor(t0 rate).

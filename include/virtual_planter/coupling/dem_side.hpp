@@ -13,11 +13,29 @@
 // averaged over the N_k steps (force, torque about the link origin). CouplingError for a step
 // index other than the next, a time that does not follow the previous step, a missing, repeated
 // or unknown body, a non-finite or non-unit state, or a seed shape the seeds file lacks.
+//
+// Cost control (dem.sleep, dem.stream; coupled_case.hpp): with dem.sleep the soil at rest away
+// from the moving bodies sleeps (dem/sleep_settings.hpp). With dem.stream the DEM holds only the
+// soil near the machine, so that a run's cost grows with the distance travelled, not with the
+// bin's length. Before each step's DEM steps, with the contact bodies at their new poses:
+// - in: the bed's spheres (at their settled positions, with fresh contacts as the whole bed has
+//   at the start of a plain run) enter once the contact bodies' front x plus `ahead` passes
+//   them, a slab of `slab` m along x at a time. They enter asleep: the newest slab is a fixed
+//   face for the soil behind it (a free face would slump and the next slab would land on the
+//   slumped spheres); the slabs behind it wake, settle as a plain bed does at its start, and
+//   sleep again before the bodies come within wake_distance;
+// - out: what lies more than wake_distance + `behind` m behind the contact bodies' rear is put
+//   to sleep (soil the machine has left behind; what still creeps there is frozen, a seed
+//   included) and, a further slab behind, leaves the DEM for good (its last state kept for the
+//   outputs), once that line has advanced a slab. The slab of sleepers between the two lines
+//   is the fixed support of the awake soil ahead of it.
+// soil_cloud() and seeds() cover the whole bin: spheres still to enter, in the DEM, and gone.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,14 +71,29 @@ class DemSide {
 
   StepWrenches advance(const StepStates& s);
 
+  // Every seed released, in release order (those gone from the DEM at their last state).
   std::vector<SeedSnapshot> seeds() const;
-  // Every stride-th soil sphere (free spheres of the bed material), m.
+  // Every stride-th soil sphere of the bin (free spheres of the bed material), m.
   std::vector<Eigen::Vector3f> soil_cloud(int stride) const;
+
+  // Soil and seed spheres of the DEM now (the whole bin without dem.stream), awake now.
+  struct Activity {
+    double time = 0.0;  // s
+    std::int64_t spheres = 0;
+    std::int64_t awake = 0;
+    double wall = 0.0;  // s of wall time in advance() so far (the DEM's share of the run)
+  };
+  // One sample per 0.05 s of sim time (and at the start).
+  const std::vector<Activity>& activity() const { return activity_; }
+  // Soil spheres of the bin (in the DEM, still to enter and gone).
+  std::int64_t bin_spheres() const { return bin_spheres_; }
 
   const dem::Simulation& simulation() const { return sim_; }
   // Spheres lost while the bed was made (soil_bed.hpp; stored with a cached bed).
   std::int64_t bed_lost_particles() const { return bed_lost_particles_; }
+  // Sum over DEM steps of the spheres in the DEM, and of those awake (at each MBD step's start).
   std::int64_t particle_steps() const { return particle_steps_; }
+  std::int64_t awake_particle_steps() const { return awake_particle_steps_; }
   std::int64_t next_step() const { return next_step_; }
 
  private:
@@ -70,6 +103,8 @@ class DemSide {
     int clump;
   };
   void inject(const SeedReleaseData& r);
+  // dem.stream's in and out for the bodies' poses of now.
+  void stream();
   // DEM steps up to the DEM step count `target` (>= the count so far), counting particle-steps.
   void step_to(std::int64_t target);
 
@@ -86,6 +121,20 @@ class DemSide {
   double next_time_ = 0.0;  // s, end of the previous step
   std::int64_t dem_steps_ = 0;
   std::int64_t particle_steps_ = 0;
+  std::int64_t awake_particle_steps_ = 0;
+  StreamSettings stream_;
+  double wake_distance_ = 0.0;            // m, of dem.sleep
+  std::vector<Eigen::Vector3d> pending_;  // bed spheres still to enter, ascending x
+  std::vector<double> pending_radius_;
+  std::size_t next_pending_ = 0;
+  double in_to_ = -1e300;                               // m, soil below this x has entered
+  double woken_to_ = 1e300;                             // m, entered soil below this x has woken
+  double out_to_ = -1e300;                              // m, sleeping soil below this x has left
+  std::vector<Eigen::Vector3f> gone_soil_;              // last positions of the soil that left
+  std::vector<std::optional<SeedSnapshot>> gone_seed_;  // [clump], last state once gone
+  std::vector<Activity> activity_;
+  double wall_ = 0.0;  // s in advance()
+  std::int64_t bin_spheres_ = 0;
 };
 
 }  // namespace vp::coupling

@@ -28,6 +28,7 @@ struct ParticleStore {
   std::vector<Vec3> body_offset;    // m, member centre in the clump's body frame
   std::vector<std::uint8_t> awake;  // 0: asleep (sleep_settings.hpp), 1 otherwise
   std::vector<double> rest_time;    // s at rest so far (sleep_settings.hpp)
+  std::vector<Vec3> rest_anchor;    // m, where that rest began
 
   std::size_t size() const { return position.size(); }
   // Appends a free sphere (clump -1).

@@ -114,6 +114,15 @@ class Simulation {
   // if never there (no contact history with them is kept), and counted by retired_particles(),
   // not as lost. DemError when sleep is not enabled.
   RetiredParticles retire_sleeping(double x_max);
+  // Puts to sleep (velocities zeroed) or wakes (as a wake by the sleep check: rest time and
+  // this step's force cleared) every free sphere whose centre and every clump whose centre of
+  // mass lies in `box` (m); returns how many spheres changed. DemError when sleep is not
+  // enabled.
+  std::int64_t set_sleeping(const Eigen::AlignedBox3d& box, bool asleep);
+  // Particles whose centre (a clump's centre of mass) lies in `box` (m) are put to sleep and do
+  // not wake until the box is moved off them: soil that a caller is streaming in keeps still
+  // (dem_side.hpp). An empty box (the default) freezes nothing. DemError without sleep.
+  void set_frozen_box(const Eigen::AlignedBox3d& box);
   // Particles (spheres, clump members included) awake now; all of them without sleep.
   std::int64_t awake_count() const;
 
@@ -197,6 +206,9 @@ class Simulation {
   // u^T R I^-1 R^T u (u = axis / |axis|, I the principal moments, R the orientation) for a
   // clump member, the largest inverse moment when axis is zero.
   double inverse_inertia(std::int32_t i, const Vec3& axis) const;
+  // Slot i (a free sphere) or clump c, with its members, asleep or awake.
+  void set_particle_sleeping(std::int32_t i, bool asleep);
+  void set_clump_sleeping(std::size_t c, bool asleep);
   // The sleep check of sleep_settings.hpp (every check_interval steps); then, when some
   // particle changed, refresh_evaluation().
   void update_sleep();
@@ -220,6 +232,7 @@ class Simulation {
   std::vector<std::uint8_t> evaluate_;  // [slot], see refresh_evaluation
   std::vector<std::uint8_t> retiring_;  // [slot]: removed at the next rebuild (retire_sleeping)
   std::vector<std::uint8_t> wake_;      // [slot], scratch of update_sleep
+  Eigen::AlignedBox3d frozen_;          // set_frozen_box (empty: none)
   std::vector<MeshBody> bodies_;
   CellGrid grid_;
   std::vector<std::int64_t> cell_start_;

@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Runs of one sowing case side by side: plain runs that differ only in the bed's random seed
+(their spread is what the case cannot resolve) and runs with cost control (dem.sleep, dem.stream;
+dem_side.hpp). For each run directory (coupling.csv, seeds.csv, summary.json of vp_couple or
+dem_node): the share's draught (mean and spread of -fx of the furrower after the entry), its
+working depth (-z of the furrower frame, the share tip), the press wheel's spin, the wall time
+and awake particle-steps; then for each pair of runs: the differences in draught and depth and
+the final positions of the seeds both released (mean and largest distance). Markdown on stdout.
+    /usr/bin/python3 scripts/compare_cost_control.py [--entry T] NAME=RUN_DIR NAME=RUN_DIR ..."""
+import csv
+import itertools
+import json
+import math
+import os
+import sys
+
+
+def stats(values):
+    m = sum(values) / len(values)
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
+
+
+def load(run, entry):
+    share, wheel = [], []
+    with open(os.path.join(run, "coupling.csv")) as f:
+        for r in csv.DictReader(f):
+            if float(r["time"]) < entry:
+                continue
+            if r["body"] == "furrower":
+                share.append(r)
+            elif r["body"] == "press_wheel":
+                wheel.append(r)
+    final = {}
+    with open(os.path.join(run, "seeds.csv")) as f:
+        for r in csv.DictReader(f):
+            final[r["seed"]] = tuple(float(r[k]) for k in ("x", "y", "z"))
+    summary = json.load(open(os.path.join(run, "summary.json")))
+    return {
+        "draught": stats([-float(r["fx"]) for r in share]),
+        "depth": stats([-float(r["z"]) for r in share])[0],
+        "spin": stats([abs(float(r["wy"])) for r in wheel[len(wheel) // 2:]])[0] if wheel else 0.0,
+        "seeds": final,
+        "wall": summary["wall_time"],
+        "awake": summary.get("awake_particle_steps", summary["particle_steps"]),
+    }
+
+
+def main(argv):
+    entry = 0.3
+    if argv[:1] == ["--entry"]:
+        entry, argv = float(argv[1]), argv[2:]
+    if len(argv) < 2 or not all("=" in a for a in argv):
+        print(__doc__)
+        return 2
+    runs = [(a.split("=", 1)[0], load(a.split("=", 1)[1], entry)) for a in argv]
+    print("| run | draught mean (N) | spread (N) | share depth (mm) | press wheel spin, second "
+          "half (rad/s) | seeds | wall time (s) | awake particle-steps |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, r in runs:
+        print("| %s | %.1f | %.1f | %.1f | %.2f | %d | %.0f | %.3g |" % (
+            name, r["draught"][0], r["draught"][1], 1e3 * r["depth"], r["spin"], len(r["seeds"]),
+            r["wall"], r["awake"]))
+    print()
+    print("| pair | draught (N) | depth (mm) | seeds compared | seed final positions apart, mean "
+          "(mm) | largest (mm) |")
+    print("|---|---|---|---|---|---|")
+    for (na, a), (nb, b) in itertools.combinations(runs, 2):
+        common = sorted(set(a["seeds"]) & set(b["seeds"]), key=int)
+        apart = [1e3 * math.dist(a["seeds"][s], b["seeds"][s]) for s in common]
+        print("| %s - %s | %+.1f | %+.2f | %d | %.1f | %.1f |" % (
+            na, nb, b["draught"][0] - a["draught"][0], 1e3 * (b["depth"] - a["depth"]),
+            len(common), sum(apart) / len(apart) if apart else float("nan"),
+            max(apart) if apart else float("nan")))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
