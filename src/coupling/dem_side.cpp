@@ -71,6 +71,18 @@ int material_index(const dem::MaterialTable& t, const std::string& name, const s
   }
 }
 
+// The materials file with the case's own pairs (dem.pairs).
+dem::MaterialTable materials_of(const DemCase& d) {
+  dem::MaterialTable t = dem::load_materials_file(d.materials_file);
+  try {
+    dem::replace_pairs(t, d.pairs);
+  } catch (const std::invalid_argument& e) {
+    throw CouplingError("dem.pairs: " + std::string(e.what()) + " (materials of " +
+                        d.materials_file + ")");
+  }
+  return t;
+}
+
 bool finite_unit(const Eigen::Quaterniond& q) {
   return q.coeffs().allFinite() && std::abs(q.norm() - 1.0) < 1e-6;
 }
@@ -95,8 +107,7 @@ dem::TriangleMesh link_mesh(const std::vector<mbd::CollisionShape>& shapes,
 
 DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& shapes,
                  const dem::Progress& progress)
-    : materials_(dem::load_materials_file(c.dem.materials_file)),
-      sim_(materials_, settings_of(c.dem)) {
+    : materials_(materials_of(c.dem)), sim_(materials_, settings_of(c.dem)) {
   const dem::MaterialTable& materials = materials_;
   const std::string& file = c.dem.materials_file;
   soil_ = material_index(materials, c.dem.bed_material, file, "dem.bed.material");

@@ -84,6 +84,19 @@ MaterialTable load_materials(const ConfigNode& root) {
   return table;
 }
 
+std::vector<NamedPair> read_pairs(const ConfigNode& parent, const std::string& key) {
+  std::vector<NamedPair> out;
+  for (const ConfigNode& n : parent.children(key)) {
+    const auto names = n.get_string_list("materials", 2);
+    out.push_back({names[0], names[1], read_pair(n)});
+  }
+  return out;
+}
+
+void replace_pairs(MaterialTable& table, const std::vector<NamedPair>& pairs) {
+  for (const NamedPair& p : pairs) table.set_pair(table.index(p.a), table.index(p.b), p.pair);
+}
+
 MaterialTable load_materials_file(const std::string& path) {
   return load_materials(ConfigNode::load_file(path));
 }

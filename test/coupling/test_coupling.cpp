@@ -18,6 +18,8 @@
 #include "virtual_planter/dem/step_ratio.hpp"
 #include "virtual_planter/dem/triangle_mesh.hpp"
 
+#include "case_text.hpp"
+
 namespace {
 
 using vp::coupling::CoupledCase;
@@ -25,12 +27,8 @@ using vp::coupling::CouplingError;
 
 const std::string kRoot = VP_SOURCE_DIR;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vp::test::read_text;
+using vp::test::replaced;
 
 std::string plate_yaml() {
   return read_text(kRoot + "/config/cases/plate_on_slider.yaml");
@@ -39,12 +37,6 @@ std::string plate_yaml() {
 CoupledCase case_from(const std::string& text) {
   return vp::coupling::load_case(vp::config::ConfigNode::load_string(text, "case.yaml"), kRoot,
                                  kRoot);
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
 }
 
 template <class F>
@@ -92,6 +84,49 @@ TEST(CoupledCase, RejectsInconsistentOrUnknownEntries) {
   EXPECT_NE(error_of([] {
               case_from(replaced(plate_yaml(), "time_step: 4e-5 s", "time_step: 4e-2 s"));
             }).find("dem.time_step"),
+            std::string::npos);
+}
+
+TEST(CoupledCase, CostControlAndOwnPairsAreRead) {
+  const std::string extra =
+      "  sleep: {distance: 0.3 mm, time: 30 ms, wake_distance: 30 mm, wake_speed: 0.05 m/s,\n"
+      "          check_interval: 20}\n"
+      "  stream: {ahead: 0.3 m, behind: 0.1 m, slab: 50 mm}\n"
+      "  pairs:\n"
+      "    - {materials: [beads, steel], model: hertz_mindlin, restitution: 0.4,\n"
+      "       static_friction: 0.45, rolling_friction: 0.3}\n";
+  const CoupledCase c = case_from(plate_yaml() + extra);
+  EXPECT_TRUE(c.dem.sleep.enabled);
+  EXPECT_DOUBLE_EQ(c.dem.sleep.distance, 3e-4);
+  EXPECT_DOUBLE_EQ(c.dem.sleep.time, 0.03);
+  EXPECT_DOUBLE_EQ(c.dem.sleep.wake_distance, 0.03);
+  EXPECT_DOUBLE_EQ(c.dem.sleep.wake_speed, 0.05);
+  EXPECT_EQ(c.dem.sleep.check_interval, 20);
+  EXPECT_TRUE(c.dem.stream.enabled);
+  EXPECT_DOUBLE_EQ(c.dem.stream.ahead, 0.3);
+  EXPECT_DOUBLE_EQ(c.dem.stream.behind, 0.1);
+  EXPECT_DOUBLE_EQ(c.dem.stream.slab, 0.05);
+  ASSERT_EQ(c.dem.pairs.size(), 1u);
+  EXPECT_EQ(c.dem.pairs[0].b, "steel");
+  EXPECT_DOUBLE_EQ(c.dem.pairs[0].pair.static_friction, 0.45);
+  const CoupledCase plain = case_from(plate_yaml());
+  EXPECT_FALSE(plain.dem.sleep.enabled);
+  EXPECT_FALSE(plain.dem.stream.enabled);
+  EXPECT_NE(error_of([&] {
+              case_from(plate_yaml() + "  stream: {ahead: 0.3 m, behind: 0.1 m, slab: 50 mm}\n");
+            }).find("key 'dem.stream': needs dem.sleep"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              case_from(replaced(plate_yaml() + extra, "distance: 0.3 mm", "distance: 0 mm"));
+            }).find("dem.sleep.distance"),
+            std::string::npos);
+  // A pair of a material the materials file lacks: named before any bed is made.
+  const CoupledCase clay =
+      case_from(replaced(plate_yaml() + extra, "[beads, steel]", "[beads, clay]"));
+  const std::string urdf = read_text(clay.urdf_file);
+  EXPECT_NE(error_of([&] {
+              vp::coupling::DemSide(clay, vp::mbd::collision_shapes(urdf, "plate.urdf", kRoot));
+            }).find("dem.pairs: unknown material 'clay'"),
             std::string::npos);
 }
 

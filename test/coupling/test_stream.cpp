@@ -14,24 +14,16 @@
 #include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/mbd/urdf_collisions.hpp"
 
+#include "case_text.hpp"
+
 namespace {
 
 using vp::coupling::CoupledCase;
 
 const std::string kRoot = VP_SOURCE_DIR;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
+using vp::test::read_text;
+using vp::test::replaced;
 
 // config/cases/towed_wheel.yaml on a 0.7 m bin for 1 s (0.28 m of travel); with cost control
 // when `streamed`.

@@ -32,6 +32,9 @@
 //     bodies: [{link: plate, material: steel}]   # every contact body, meshed from the URDF
 //     seeds: package://virtual_planter/config/seeds.yaml           # optional: seed shapes
 //     seed_material: maize_dem              # optional: instead of the seeds file's material
+//     pairs:                                # optional: the case's own set for pairs of the
+//       - {materials: [soil, steel], ...}   # materials file, in its format (e.g. soil-steel
+//                                           # calibrated for the case's particle size)
 //     output: {seed_state_rate: 50 Hz, cloud_rate: 10 Hz, cloud_stride: 4}
 //     sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
 //             check_interval: 20}           # optional: soil at rest away from the moving
@@ -61,6 +64,7 @@
 #include <vector>
 
 #include "virtual_planter/config/config_node.hpp"
+#include "virtual_planter/dem/material_config.hpp"
 #include "virtual_planter/dem/soil_bed.hpp"
 #include "virtual_planter/mbd/multibody_settings.hpp"
 
@@ -120,13 +124,14 @@ struct DemCase {
   std::string bed_material;
   double wall_height = 0.0;  // m, top of the bin walls above z = 0
   std::vector<DemBody> bodies;
-  std::string seeds_file;        // empty: no seeds
-  std::string seed_material;     // empty: the seeds file's material
-  double seed_state_rate = 0.0;  // Hz of sim time
-  double cloud_rate = 0.0;       // Hz of sim time
-  int cloud_stride = 1;          // every n-th soil sphere in the cloud
-  dem::SleepSettings sleep;      // enabled when dem.sleep is given
-  StreamSettings stream;         // enabled when dem.stream is given
+  std::string seeds_file;             // empty: no seeds
+  std::string seed_material;          // empty: the seeds file's material
+  double seed_state_rate = 0.0;       // Hz of sim time
+  double cloud_rate = 0.0;            // Hz of sim time
+  int cloud_stride = 1;               // every n-th soil sphere in the cloud
+  std::vector<dem::NamedPair> pairs;  // dem.pairs: replace these pairs of the materials file
+  dem::SleepSettings sleep;           // enabled when dem.sleep is given
+  StreamSettings stream;              // enabled when dem.stream is given
 };
 
 struct CoupledCase {

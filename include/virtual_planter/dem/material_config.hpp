@@ -17,6 +17,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "virtual_planter/config/config_node.hpp"
 #include "virtual_planter/dem/material.hpp"
@@ -25,5 +26,18 @@ namespace vp::dem {
 
 MaterialTable load_materials(const config::ConfigNode& root);
 MaterialTable load_materials_file(const std::string& path);
+
+// A pair entry by its materials' names.
+struct NamedPair {
+  std::string a, b;
+  MaterialPair pair;
+};
+// The entries of parent's list `key`, in the format of the file's pairs (ConfigError naming the
+// key for a bad entry).
+std::vector<NamedPair> read_pairs(const config::ConfigNode& parent, const std::string& key);
+// Replaces those pairs of `table` (a case's own set for a pair of the materials file, e.g. a
+// soil-steel set calibrated for the case's particle size). std::invalid_argument naming a
+// material the table lacks.
+void replace_pairs(MaterialTable& table, const std::vector<NamedPair>& pairs);
 
 }  // namespace vp::dem
