@@ -72,6 +72,7 @@ add_library(vp_dem
   src/dem/simulation.cpp
   src/dem/simulation_non_finite.cpp
   src/dem/simulation_sleep.cpp
+  src/dem/height_map.cpp
   src/dem/soil_bed.cpp
   src/dem/step_ratio.cpp
   src/dem/trajectory_csv.cpp
@@ -193,6 +194,7 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_mesh_walls test/dem/test_mesh_walls.cpp vp_dem)
   vp_gtest(test_simulation test/dem/test_simulation.cpp vp_dem)
   vp_gtest(test_sleep test/dem/test_sleep.cpp vp_dem)
+  vp_gtest(test_height_map test/dem/test_height_map.cpp vp_dem)
   vp_gtest(test_clump_dynamics test/dem/test_clump_dynamics.cpp vp_dem)
   vp_gtest(test_vtk_writer test/dem/test_vtk_writer.cpp vp_dem)
   vp_gtest(test_trajectory_csv test/dem/test_trajectory_csv.cpp vp_dem)

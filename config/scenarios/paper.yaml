@@ -40,7 +40,8 @@ dem:
            {link: seed_tube, material: steel}]
   seeds: package://virtual_planter/config/seeds.yaml
   seed_material: maize_dem
-  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4}
+  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4,
+           surface_rate: 2 Hz}
   sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
           check_interval: 20}
   stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}

@@ -47,7 +47,8 @@ dem:
            {link: seed_tube, material: steel}]
   seeds: package://virtual_planter/config/seeds.yaml
   seed_material: maize_dem
-  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4}
+  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4,
+           surface_rate: 2 Hz}
   pairs:  # soil-steel for these 6 mm spheres (docs/calibration.md: 38.5 deg on our slip test)
     - materials: [soil, steel]
       model: eepa

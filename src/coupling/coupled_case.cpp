@@ -116,6 +116,13 @@ DemCase load_dem(const ConfigNode& n, const std::string& package_root,
       o.get_quantity("seed_state_rate", Dimension::kFrequency, Range::left_open(0.0, 1e5));
   c.cloud_rate = o.get_quantity("cloud_rate", Dimension::kFrequency, Range::left_open(0.0, 1e5));
   c.cloud_stride = int(o.get_int("cloud_stride", 1, 1000000));
+  if (o.has("surface_rate")) {
+    c.surface_rate =
+        o.get_quantity("surface_rate", Dimension::kFrequency, Range::left_open(0.0, 1e5));
+    c.surface_cell = o.has("surface_cell") ? o.get_quantity("surface_cell", Dimension::kLength,
+                                                            Range::left_open(0.0, 1.0))
+                                           : 2.0 * c.bed.size.mean_radius;
+  }
   if (n.has("pairs")) c.pairs = dem::read_pairs(n, "pairs");
   if (n.has("sleep")) {
     const ConfigNode z = n.child("sleep");

@@ -140,6 +140,8 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
   const dem::SoilBed soil = dem::cached_bed(c.dem.cache_dir, materials, bed, progress);
   bed_lost_particles_ = soil.lost_particles;
   bin_spheres_ = std::int64_t(soil.position.size());
+  bin_length_ = bed.length;
+  bin_width_ = bed.width;
   stream_ = c.dem.stream;
   wake_distance_ = c.dem.sleep.wake_distance;
   if (stream_.enabled) {  // the spheres enter at each step (stream())
@@ -207,7 +209,10 @@ void DemSide::stream() {
   const dem::ClumpStore& cs = sim_.clumps();
   const dem::RetiredParticles gone = sim_.retire_sleeping(out - stream_.slab);
   for (std::size_t k = 0; k < gone.id.size(); ++k)
-    if (gone.material[k] == soil_) gone_soil_.push_back(gone.position[k].cast<float>());
+    if (gone.material[k] == soil_) {
+      gone_soil_.push_back(gone.position[k].cast<float>());
+      gone_soil_radius_.push_back(gone.radius[k]);
+    }
   for (int c : gone.clumps)
     for (const Seed& seed : seeds_)
       if (seed.clump == c)
@@ -299,6 +304,24 @@ std::vector<SeedSnapshot> DemSide::seeds() const {
                      cs.omega(c, cs.orientation[c])});
   }
   return out;
+}
+
+dem::HeightMap DemSide::surface(double cell) const {
+  std::vector<Eigen::Vector3d> x;
+  std::vector<double> r;
+  for (std::size_t i = 0; i < gone_soil_.size(); ++i) {
+    x.push_back(gone_soil_[i].cast<double>());
+    r.push_back(gone_soil_radius_[i]);
+  }
+  const dem::ParticleStore& p = sim_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.clump[i] < 0 && p.material[i] == soil_) {
+      x.push_back(p.position[i]);
+      r.push_back(p.radius[i]);
+    }
+  x.insert(x.end(), pending_.begin() + std::ptrdiff_t(next_pending_), pending_.end());
+  r.insert(r.end(), pending_radius_.begin() + std::ptrdiff_t(next_pending_), pending_radius_.end());
+  return dem::height_map(x, r, 0.0, bin_length_, -0.5 * bin_width_, 0.5 * bin_width_, cell);
 }
 
 std::vector<Eigen::Vector3f> DemSide::soil_cloud(int stride) const {

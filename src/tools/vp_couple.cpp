@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
       record.write(s, w);
       if (seeds && vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate))
         seeds->write(w.end_time, dem.seeds());
+      if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
+        vp::dem::write_height_map(vp::coupling::surface_path(output, w.end_time),
+                                  dem.surface(c.dem.surface_cell));
       const double now = elapsed();
       if (now - last >= 2.0 || mbd.done()) {
         last = now;
@@ -85,6 +88,9 @@ int main(int argc, char** argv) {
                   << std::endl;
       }
     });
+    if (c.dem.surface_rate > 0)  // and the end state
+      vp::dem::write_height_map(vp::coupling::surface_path(output, dem.simulation().time()),
+                                dem.surface(c.dem.surface_cell));
     vp::coupling::write_summary((fs::path(output) / "summary.json").string(),
                                 vp::coupling::run_summary(dem, elapsed() - t_start));
     std::cout << "coupled run: " << mbd.step_count() << " steps, "

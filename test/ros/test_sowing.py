@@ -31,6 +31,7 @@ PKG = rospkg.RosPack().get_path("virtual_planter")
 SOWING_DEPTH = 0.05  # m, config/planter.yaml
 SHARE_HALF_WIDTH = 0.06  # m
 ENTRY = 0.3  # s: the share has entered the bin (it starts 20 mm before it at 1.11 m/s)
+DISC_RADIUS = 0.15  # m, config/planter.yaml: covering discs of 300 mm (link frame at the centre)
 
 
 def rows(path):
@@ -140,6 +141,32 @@ class Sowing(unittest.TestCase):
             self.assertLess(abs(float(r["y"])), SHARE_HALF_WIDTH)  # in the row
             self.assertGreater(float(r["x"]), 0.0)  # inside the bin
 
+    def test_seeds_the_discs_passed_are_below_the_soil_surface(self):
+        # dem.output.surface_rate 2 Hz: maps every 0.5 s of sim time; the last one of the run.
+        folder = os.path.join(self.out, "surface")
+        times = sorted(float(n[len("surface_"):-len("s.csv")]) for n in os.listdir(folder))
+        self.assertGreaterEqual(len(times), 2, times)
+        t = times[-1]
+        surface = rows(os.path.join(folder, "surface_%.4fs.csv" % t))
+        cell = float(surface[1]["y"]) - float(surface[0]["y"])
+        height = {(math.floor(float(r["x"]) / cell), math.floor(float(r["y"]) / cell)):
+                  float(r["height"]) for r in surface}
+
+        def at(records, body=None):  # the rows of the state closest to t
+            near = min(abs(float(r["time"]) - t) for r in records)
+            return [r for r in records if abs(float(r["time"]) - t) == near and
+                    (body is None or r["body"] == body)]
+        disc = at(rows(os.path.join(self.out, "coupling.csv")), "left_disc")[0]
+        passed = float(disc["x"]) - DISC_RADIUS  # the discs' rear edge
+        seeds = at(rows(os.path.join(self.out, "seeds.csv")))
+        covered = [r for r in seeds if float(r["x"]) < passed]
+        self.assertGreaterEqual(len(covered), 1, "no seed behind the discs at %.4f s" % t)
+        for r in covered:
+            x, y, z = float(r["x"]), float(r["y"]), float(r["z"])
+            h = height[(math.floor(x / cell), math.floor(y / cell))]
+            print("seed %s at x %.3f behind the discs at %.4f s: z %.4f m, soil surface %.4f m"
+                  % (r["seed"], x, t, z, h))
+            self.assertLess(z, h)
 
 if __name__ == "__main__":
     rostest.rosrun("virtual_planter", "sowing", Sowing)

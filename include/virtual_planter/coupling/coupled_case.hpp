@@ -35,7 +35,10 @@
 //     pairs:                                # optional: the case's own set for pairs of the
 //       - {materials: [soil, steel], ...}   # materials file, in its format (e.g. soil-steel
 //                                           # calibrated for the case's particle size)
-//     output: {seed_state_rate: 50 Hz, cloud_rate: 10 Hz, cloud_stride: 4}
+//     output: {seed_state_rate: 50 Hz, cloud_rate: 10 Hz, cloud_stride: 4,
+//              surface_rate: 2 Hz, surface_cell: 10 mm}   # optional: soil height maps at
+//                                           # that rate and at the end (dem/height_map.hpp;
+//                                           # cell default: a sphere diameter)
 //     sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
 //             check_interval: 20}           # optional: soil at rest away from the moving
 //                                           # bodies sleeps (dem/sleep_settings.hpp)
@@ -129,6 +132,8 @@ struct DemCase {
   double seed_state_rate = 0.0;       // Hz of sim time
   double cloud_rate = 0.0;            // Hz of sim time
   int cloud_stride = 1;               // every n-th soil sphere in the cloud
+  double surface_rate = 0.0;          // Hz of sim time, soil height maps (0: none)
+  double surface_cell = 0.0;          // m, their cells
   std::vector<dem::NamedPair> pairs;  // dem.pairs: replace these pairs of the materials file
   dem::SleepSettings sleep;           // enabled when dem.sleep is given
   StreamSettings stream;              // enabled when dem.stream is given

@@ -41,6 +41,7 @@
 
 #include "virtual_planter/coupling/coupled_case.hpp"
 #include "virtual_planter/coupling/step_data.hpp"
+#include "virtual_planter/dem/height_map.hpp"
 #include "virtual_planter/dem/simulation.hpp"
 #include "virtual_planter/mbd/urdf_collisions.hpp"
 #include "virtual_planter/sowing/seed_templates.hpp"
@@ -75,6 +76,9 @@ class DemSide {
   std::vector<SeedSnapshot> seeds() const;
   // Every stride-th soil sphere of the bin (free spheres of the bed material), m.
   std::vector<Eigen::Vector3f> soil_cloud(int stride) const;
+  // The soil surface of the whole bin now (dem/height_map.hpp; cells of `cell` m over the bin's
+  // floor).
+  dem::HeightMap surface(double cell) const;
 
   // Soil and seed spheres of the DEM now (the whole bin without dem.stream), awake now.
   struct Activity {
@@ -131,10 +135,12 @@ class DemSide {
   double woken_to_ = 1e300;                             // m, entered soil below this x has woken
   double out_to_ = -1e300;                              // m, sleeping soil below this x has left
   std::vector<Eigen::Vector3f> gone_soil_;              // last positions of the soil that left
+  std::vector<double> gone_soil_radius_;                // m
   std::vector<std::optional<SeedSnapshot>> gone_seed_;  // [clump], last state once gone
   std::vector<Activity> activity_;
   double wall_ = 0.0;  // s in advance()
   std::int64_t bin_spheres_ = 0;
+  double bin_length_ = 0.0, bin_width_ = 0.0;  // m
 };
 
 }  // namespace vp::coupling
