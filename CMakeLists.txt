@@ -129,6 +129,15 @@ add_library(vp_coupling
   src/coupling/dem_side.cpp
   src/coupling/mbd_side.cpp)
 target_link_libraries(vp_coupling PUBLIC vp_sowing)
+# What inputs/versions.txt names (coupled_run.hpp): the package version and the source commit
+# when the build was configured.
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short HEAD
+  OUTPUT_VARIABLE VP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VP_GIT_COMMIT)
+  set(VP_GIT_COMMIT "unknown (not a git checkout)")
+endif()
+set_source_files_properties(src/coupling/coupled_run.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VP_VERSION=\"${virtual_planter_VERSION}\";VP_GIT_COMMIT=\"${VP_GIT_COMMIT}\"")
 
 # ---- ROS layer: conversions and the coupling nodes (thin: parameters in, messages out) ----
 add_library(vp_ros

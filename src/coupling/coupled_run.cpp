@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
+
+#include <Eigen/Core>
 
 #include "virtual_planter/coupling/body_match.hpp"
 #include "virtual_planter/coupling/coupling_error.hpp"
@@ -190,6 +193,13 @@ void save_inputs(const std::string& dir, const std::string& case_text, const std
   };
   write("case.yaml", case_text);
   write("robot_description.urdf", urdf_text);
+  std::ostringstream v;
+  v << "virtual_planter " << VP_VERSION << ", source commit " << VP_GIT_COMMIT
+    << " (when the build was configured)\ncompiler " << __VERSION__ << "\nEigen "
+    << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION
+    << "\nBullet " << mbd::bullet_version() << "\nbed random seed (dem.bed.seed) " << c.dem.bed.seed
+    << "\n";
+  write("versions.txt", v.str());
   for (const std::string& file : {c.dem.materials_file, c.dem.seeds_file})
     if (!file.empty())
       fs::copy_file(file, in / fs::path(file).filename(), fs::copy_options::overwrite_existing);

@@ -22,6 +22,11 @@
 
 namespace vp::mbd {
 
+std::string bullet_version() {
+  const int v = btGetVersion();
+  return std::to_string(v / 100) + "." + std::to_string(v % 100);
+}
+
 namespace {
 
 enum class JointKind { kFixed, kRevolute, kPrismatic };

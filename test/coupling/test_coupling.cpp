@@ -483,6 +483,18 @@ TEST(RunOutputs, SeedRecordSummaryAndLandedSeeds) {
             "\"awake_particle_steps_per_s\": 20, \"bed_lost_particles\": 0, \"lost_particles\": 0, "
             "\"retired_particles\": 3, \"seeds_released\": 2, \"seeds_landed\": 1, "
             "\"activity\": [[0.0003, 10, 8, 0.5], [0.0006, 10, 4, 2]]}\n");
+  // inputs/: the case as run, the URDF, the files it names and the versions with the bed seed.
+  const CoupledCase plate = case_from(plate_yaml());
+  vp::coupling::save_inputs(dir, plate_yaml(), "<robot/>", plate);
+  EXPECT_EQ(read_text(dir + "/inputs/case.yaml"), plate_yaml());
+  EXPECT_EQ(read_text(dir + "/inputs/robot_description.urdf"), "<robot/>");
+  EXPECT_EQ(read_text(dir + "/inputs/materials_beads.yaml"),
+            read_text(kRoot + "/config/cases/materials_beads.yaml"));
+  const std::string versions = read_text(dir + "/inputs/versions.txt");
+  EXPECT_EQ(versions.rfind("virtual_planter 0.1.0, source commit ", 0), 0u) << versions;
+  EXPECT_NE(versions.find("\nEigen 3."), std::string::npos) << versions;
+  EXPECT_NE(versions.find("\nBullet 3."), std::string::npos) << versions;
+  EXPECT_NE(versions.find("\nbed random seed (dem.bed.seed) 1\n"), std::string::npos) << versions;
   EXPECT_THROW(vp::coupling::SeedRecord("/nonexistent/dir/seeds.csv"), CouplingError);
   EXPECT_TRUE(vp::coupling::due_at(0.019, 0.021, 50.0));
   EXPECT_FALSE(vp::coupling::due_at(0.021, 0.039, 50.0));

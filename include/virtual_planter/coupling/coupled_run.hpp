@@ -97,8 +97,10 @@ std::string surface_path(const std::string& dir, double t);
 // Whether an output at `rate` Hz of sim time falls in (t0, t1]: floor(t1 rate) > floor(t0 rate).
 bool due_at(double t0, double t1, double rate);
 
-// Writes <dir>/inputs/: case.yaml (case_text), robot_description.urdf (urdf_text) and copies
-// of the materials and seeds files the case names, so the run can be reproduced.
+// Writes <dir>/inputs/: case.yaml (case_text), robot_description.urdf (urdf_text), copies of
+// the materials and seeds files the case names, and versions.txt (virtual_planter's version and
+// the source commit its build was configured from, the compiler, Eigen and Bullet, and the
+// bed's random seed), so the run can be reproduced.
 void save_inputs(const std::string& dir, const std::string& case_text, const std::string& urdf_text,
                  const CoupledCase& c);
 

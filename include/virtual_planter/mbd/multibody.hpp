@@ -49,6 +49,9 @@
 
 namespace vp::mbd {
 
+// The Bullet library's version, e.g. "3.24" (btGetVersion).
+std::string bullet_version();
+
 // Pose and twist of a link's URDF frame origin, world frame.
 struct LinkState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();               // m
