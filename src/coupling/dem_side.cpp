@@ -193,13 +193,17 @@ void DemSide::stream() {
     for (; next_pending_ < pending_.size() && pending_[next_pending_].x() < in_to_; ++next_pending_)
       sim_.add_sphere(pending_[next_pending_], pending_radius_[next_pending_], soil_);
     // The newest slab is frozen, a fixed face for the soil behind it; the slabs behind it wake
-    // and settle (their contacts are new).
-    sim_.set_frozen_box(Eigen::AlignedBox3d(Eigen::Vector3d(in_to_ - stream_.slab, -inf, -inf),
-                                            Eigen::Vector3d(inf, inf, inf)));
+    // and settle (their contacts are new). Once the whole bed is in, the bin's far wall holds
+    // it: nothing stays frozen.
+    const bool all_in = next_pending_ == pending_.size();
+    const double face = all_in ? inf : in_to_ - stream_.slab;
+    sim_.set_frozen_box(all_in ? Eigen::AlignedBox3d()
+                               : Eigen::AlignedBox3d(Eigen::Vector3d(face, -inf, -inf),
+                                                     Eigen::Vector3d(inf, inf, inf)));
     sim_.set_sleeping(Eigen::AlignedBox3d(Eigen::Vector3d(std::min(from, woken_to_), -inf, -inf),
-                                          Eigen::Vector3d(in_to_ - stream_.slab, inf, inf)),
+                                          Eigen::Vector3d(face, inf, inf)),
                       false);
-    woken_to_ = in_to_ - stream_.slab;
+    woken_to_ = face;
   }
   const double out = bodies.min().x() - wake_distance_ - stream_.behind;
   if (out < out_to_ + stream_.slab) return;

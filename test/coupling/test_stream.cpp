@@ -25,17 +25,19 @@ const std::string kRoot = VP_SOURCE_DIR;
 using vp::test::read_text;
 using vp::test::replaced;
 
-// config/cases/towed_wheel.yaml on a 0.7 m bin for 1 s (0.28 m of travel); with cost control
-// when `streamed`.
-CoupledCase wheel_case(bool streamed) {
+// config/cases/towed_wheel.yaml on a 0.7 m bin for `duration` (1 s: 0.28 m of travel); with
+// cost control when `streamed`, the soil entering `ahead` of the wheel in slabs of `slab`.
+CoupledCase wheel_case(bool streamed, const std::string& duration = "1.0 s",
+                       const std::string& ahead = "0.06 m", const std::string& slab = "0.02 m") {
   std::string text = read_text(kRoot + "/config/cases/towed_wheel.yaml");
-  text = replaced(text, "duration: 0.7 s", "duration: 1.0 s");
+  text = replaced(text, "duration: 0.7 s", "duration: " + duration);
   text = replaced(text, "bed: {length: 0.45 m", "bed: {length: 0.7 m");
   if (streamed)
     text +=
         "  sleep: {distance: 0.02 mm, time: 0.03 s, wake_distance: 10 mm, wake_speed: 0.05 m/s,\n"
         "          check_interval: 20}\n"
-        "  stream: {ahead: 0.06 m, behind: 0.03 m, slab: 0.02 m}\n";
+        "  stream: {ahead: " +
+        ahead + ", behind: 0.03 m, slab: " + slab + "}\n";
   return vp::coupling::load_case(vp::config::ConfigNode::load_string(text, "towed_wheel.yaml"),
                                  kRoot, kRoot);
 }
@@ -96,6 +98,19 @@ TEST(DemSideStream, HoldsOnlyTheSoilNearTheWheelAndRollsItAsThePlainBed) {
             << streamed.largest_dem << " of " << s.bin_spheres << ", retired "
             << s.retired_particles << ", awake particle-steps " << s.awake_particle_steps
             << " against " << plain.summary.particle_steps << "\n";
+}
+
+TEST(DemSideStream, NothingStaysFrozenOnceTheWholeBedIsIn) {
+  // Slabs of 0.4 m entering 0.2 m ahead of the wheel's front (0.22 m): two slabs take the whole
+  // 0.7 m bed at the first step; the newest, from about 0.4 m on, is awake with the rest (the
+  // bin's far wall holds it), not a frozen face the wheel would meet.
+  const CoupledCase c = wheel_case(true, "4 ms", "0.2 m", "0.4 m");
+  const std::string urdf = read_text(c.urdf_file);
+  vp::coupling::MbdSide mbd(c, urdf, c.urdf_file, kRoot);
+  vp::coupling::DemSide dem(c, vp::mbd::collision_shapes(urdf, c.urdf_file, kRoot));
+  vp::coupling::run_in_process(mbd, dem);
+  EXPECT_EQ(std::int64_t(dem.simulation().particles().size()), dem.bin_spheres());
+  EXPECT_EQ(dem.simulation().awake_count(), dem.bin_spheres());
 }
 
 }  // namespace

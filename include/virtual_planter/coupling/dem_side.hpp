@@ -23,7 +23,8 @@
 //   them, a slab of `slab` m along x at a time. They enter asleep: the newest slab is a fixed
 //   face for the soil behind it (a free face would slump and the next slab would land on the
 //   slumped spheres); the slabs behind it wake, settle as a plain bed does at its start, and
-//   sleep again before the bodies come within wake_distance;
+//   sleep again before the bodies come within wake_distance. Once the whole bed is in, its
+//   last slab wakes too (the bin's far wall holds it);
 // - out: what lies more than wake_distance + `behind` m behind the contact bodies' rear is put
 //   to sleep (soil the machine has left behind; what still creeps there is frozen, a seed
 //   included) and, a further slab behind, leaves the DEM for good (its last state kept for the
