@@ -131,14 +131,14 @@ void write_summary(const std::string& path, const RunSummary& s) {
   if (!out) throw CouplingError(path + ": cannot write the run summary");
 }
 
-std::string surface_path(const std::string& dir, double t) {
+void write_surface(const std::string& dir, const DemSide& dem, double cell) {
   const fs::path folder = fs::path(dir) / "surface";
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw CouplingError(folder.string() + ": cannot make the folder (" + ec.message() + ")");
   char name[64];
-  std::snprintf(name, sizeof name, "surface_%.4fs.csv", t);
-  return (folder / name).string();
+  std::snprintf(name, sizeof name, "surface_%.4fs.csv", dem.simulation().time());
+  vp::dem::write_height_map((folder / name).string(), dem.surface(cell));
 }
 
 bool due_at(double t0, double t1, double rate) {

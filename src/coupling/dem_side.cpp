@@ -310,21 +310,23 @@ std::vector<SeedSnapshot> DemSide::seeds() const {
   return out;
 }
 
+template <typename F>
+void DemSide::for_each_soil_sphere(F&& f) const {
+  for (std::size_t i = 0; i < gone_soil_.size(); ++i)
+    f(Eigen::Vector3d(gone_soil_[i].cast<double>()), gone_soil_radius_[i]);
+  const dem::ParticleStore& p = sim_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.clump[i] < 0 && p.material[i] == soil_) f(p.position[i], p.radius[i]);
+  for (std::size_t i = next_pending_; i < pending_.size(); ++i) f(pending_[i], pending_radius_[i]);
+}
+
 dem::HeightMap DemSide::surface(double cell) const {
   std::vector<Eigen::Vector3d> x;
   std::vector<double> r;
-  for (std::size_t i = 0; i < gone_soil_.size(); ++i) {
-    x.push_back(gone_soil_[i].cast<double>());
-    r.push_back(gone_soil_radius_[i]);
-  }
-  const dem::ParticleStore& p = sim_.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.clump[i] < 0 && p.material[i] == soil_) {
-      x.push_back(p.position[i]);
-      r.push_back(p.radius[i]);
-    }
-  x.insert(x.end(), pending_.begin() + std::ptrdiff_t(next_pending_), pending_.end());
-  r.insert(r.end(), pending_radius_.begin() + std::ptrdiff_t(next_pending_), pending_radius_.end());
+  for_each_soil_sphere([&](const Eigen::Vector3d& c, double radius) {
+    x.push_back(c);
+    r.push_back(radius);
+  });
   return dem::height_map(x, r, 0.0, bin_length_, -0.5 * bin_width_, 0.5 * bin_width_, cell);
 }
 
@@ -332,14 +334,9 @@ std::vector<Eigen::Vector3f> DemSide::soil_cloud(int stride) const {
   std::vector<Eigen::Vector3f> out;
   const std::size_t every = std::size_t(std::max(1, stride));
   std::size_t k = 0;
-  auto take = [&](const Eigen::Vector3f& x) {
-    if (k++ % every == 0) out.push_back(x);
-  };
-  for (const Eigen::Vector3f& x : gone_soil_) take(x);
-  const dem::ParticleStore& p = sim_.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.clump[i] < 0 && p.material[i] == soil_) take(p.position[i].cast<float>());
-  for (std::size_t i = next_pending_; i < pending_.size(); ++i) take(pending_[i].cast<float>());
+  for_each_soil_sphere([&](const Eigen::Vector3d& x, double) {
+    if (k++ % every == 0) out.push_back(x.cast<float>());
+  });
   return out;
 }
 

@@ -90,8 +90,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       if (seed_record) seed_record->write(w.end_time, seeds);
     }
     if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
-      vp::dem::write_height_map(vp::coupling::surface_path(p.output_dir, w.end_time),
-                                dem.surface(c.dem.surface_cell));
+      vp::coupling::write_surface(p.output_dir, dem, c.dem.surface_cell);
     if (vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate) &&
         cloud_pub.getNumSubscribers() > 0)
       cloud_pub.publish(vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), w.end_time));
@@ -115,8 +114,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     }
   }
   if (c.dem.surface_rate > 0)  // and the end state
-    vp::dem::write_height_map(vp::coupling::surface_path(p.output_dir, dem.simulation().time()),
-                              dem.surface(c.dem.surface_cell));
+    vp::coupling::write_surface(p.output_dir, dem, c.dem.surface_cell);
   const auto seeds = dem.seeds();
   cloud_pub.publish(
       vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), dem.simulation().time()));

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     if (plain) c.dem.sleep.enabled = c.dem.stream.enabled = false;
     if (!bed_seed.empty()) {
       const std::size_t end = bed_seed.find_first_not_of("0123456789");
-      if (bed_seed.empty() || end != std::string::npos || bed_seed.size() > 9)
+      if (end != std::string::npos || bed_seed.size() > 9)
         throw std::runtime_error("--bed-seed " + bed_seed + ": a whole number in [0, 999999999]");
       c.dem.bed.seed = std::stoull(bed_seed);
     }
@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
       if (seeds && vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate))
         seeds->write(w.end_time, dem.seeds());
       if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
-        vp::dem::write_height_map(vp::coupling::surface_path(output, w.end_time),
-                                  dem.surface(c.dem.surface_cell));
+        vp::coupling::write_surface(output, dem, c.dem.surface_cell);
       const double now = elapsed();
       if (now - last >= 2.0 || mbd.done()) {
         last = now;
@@ -89,8 +88,7 @@ int main(int argc, char** argv) {
       }
     });
     if (c.dem.surface_rate > 0)  // and the end state
-      vp::dem::write_height_map(vp::coupling::surface_path(output, dem.simulation().time()),
-                                dem.surface(c.dem.surface_cell));
+      vp::coupling::write_surface(output, dem, c.dem.surface_cell);
     vp::coupling::write_summary((fs::path(output) / "summary.json").string(),
                                 vp::coupling::run_summary(dem, elapsed() - t_start));
     std::cout << "coupled run: " << mbd.step_count() << " steps, "

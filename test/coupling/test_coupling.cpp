@@ -290,15 +290,19 @@ TEST_F(Sides, ReleasedSeedsEnterTheBinAndAreReported) {
   EXPECT_NE(error_of([&] { dem_->advance(s); }).find("shape 'pumpkin'"), std::string::npos);
 }
 
+// config/cases/towed_wheel.yaml with a 4-cell seed meter releasing 50 mm below the carriage.
+std::string towed_wheel_with_meter(const std::string& spacing, const std::string& shape) {
+  return replaced(read_text(kRoot + "/config/cases/towed_wheel.yaml"), "  contact_bodies: [wheel]",
+                  "  contact_bodies: [wheel]\n  seed_meter: {cells: 4, spacing: " + spacing +
+                      ", shape: " + shape +
+                      ", release_link: carriage, release_point: [0, 0, -0.05]}");
+}
+
 TEST(MbdSideMeter, ReleasesOneSeedPerSpacingOfTravelFromTheReleasePoint) {
   // The towed wheel's carriage starts at x = 0.12 m and is driven to 0.3 m/s over 0.1 s: it has
   // travelled 0.015 + 0.3 (t - 0.1) m at t >= 0.1 s, so with a spacing of 0.05 m the first two
   // seeds leave at t = 0.2167 s and 0.3833 s, 0.05 m below the carriage origin.
-  std::string yaml = read_text(kRoot + "/config/cases/towed_wheel.yaml");
-  yaml = replaced(yaml, "  contact_bodies: [wheel]",
-                  "  contact_bodies: [wheel]\n"
-                  "  seed_meter: {cells: 4, spacing: 0.05 m, shape: spherical, release_link: "
-                  "carriage, release_point: [0, 0, -0.05]}");
+  const std::string yaml = towed_wheel_with_meter("0.05 m", "spherical");
   const CoupledCase c = case_from(yaml);
   vp::coupling::MbdSide mbd(c, read_text(c.urdf_file), "wheel.urdf", kRoot);
   std::vector<vp::coupling::SeedReleaseData> releases;
@@ -336,11 +340,7 @@ TEST(MbdSideMeter, ReleasesOneSeedPerSpacingOfTravelFromTheReleasePoint) {
 
 // shape: mix releases every shape of the seeds file in turn (seed k: shapes[k % 4]).
 TEST(MbdSideMeter, MixReleasesTheSeedsFilesShapesInTurn) {
-  std::string yaml = read_text(kRoot + "/config/cases/towed_wheel.yaml");
-  yaml = replaced(yaml, "  contact_bodies: [wheel]",
-                  "  contact_bodies: [wheel]\n"
-                  "  seed_meter: {cells: 4, spacing: 0.01 m, shape: mix, release_link: "
-                  "carriage, release_point: [0, 0, -0.05]}");
+  std::string yaml = towed_wheel_with_meter("0.01 m", "mix");
   EXPECT_NE(error_of([&] { case_from(yaml); }).find("'mix' needs dem.seeds"), std::string::npos);
   yaml = replaced(yaml, "  bodies: [{link: wheel, material: steel}]",
                   "  bodies: [{link: wheel, material: steel}]\n"

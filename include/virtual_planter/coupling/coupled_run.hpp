@@ -90,9 +90,10 @@ std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds);
 // rows, plus particle_steps_per_s and awake_particle_steps_per_s) to `path`.
 void write_summary(const std::string& path, const RunSummary& s);
 
-// Where the soil height map of sim time t goes (dem.output.surface_rate): <dir>/surface/
-// surface_<t>s.csv, t with 4 decimals; the folder is made. CouplingError if it cannot be.
-std::string surface_path(const std::string& dir, double t);
+// The soil height map of `dem` now (cells of `cell` m; dem.output.surface_rate) to
+// <dir>/surface/surface_<t>s.csv, t its sim time with 4 decimals; the folder is made.
+// CouplingError if it cannot be, dem::DemError if the file cannot be written.
+void write_surface(const std::string& dir, const DemSide& dem, double cell);
 
 // Whether an output at `rate` Hz of sim time falls in (t0, t1]: floor(t1 rate) > floor(t0 rate).
 bool due_at(double t0, double t1, double rate);

@@ -110,6 +110,9 @@ class DemSide {
   void inject(const SeedReleaseData& r);
   // dem.stream's in and out for the bodies' poses of now.
   void stream();
+  // f(position, radius) for every soil sphere of the bin: gone, in the DEM, still to enter.
+  template <typename F>
+  void for_each_soil_sphere(F&& f) const;
   // DEM steps up to the DEM step count `target` (>= the count so far), counting particle-steps.
   void step_to(std::int64_t target);
 
