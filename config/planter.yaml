@@ -73,6 +73,10 @@ planter:
     width: 50 mm
     sinkage: 0 mm               # wheel bottom on the soil surface in the working pose
     segments: 64
+  coverer_link:                 # assumed: the study's pair press-wheel arm - coverer, as a four-bar's
+    arm_pin: 100 mm             # coupler from the disc hub to this pin on the press-wheel arm
+    width: 20 mm                # (pivot towards axle); planter_geometry.hpp says why a link
+    height: 15 mm
   seed_tube:                    # assumed; in the furrower frame (share tip = origin)
     inlet_u: 260 mm             # inlet axis point behind the share tip (seeds enter here)
     inlet_height: 370 mm        # above the share tip, just below the front beam
@@ -94,6 +98,13 @@ joints:
                                     damping: 2 N*m*s/rad, rest: 0 rad}}
   - {joint: press_wheel_arm_pivot, spring: {stiffness: 100 N*m/rad, preload: -40 N*m,
                                             damping: 5 N*m*s/rad, rest: 0 rad}}
+
+# The loop the URDF tree cannot hold (multibody_settings.hpp): the coverer link's rear pin (the
+# frame coverer_link_pin) turns on the press-wheel arm about y, so the discs follow the press
+# wheel. With it the coverer and press-wheel springs act on one degree of freedom.
+loops:
+  - {joint: press_wheel_arm_coverer, link: press_wheel_arm, frame: coverer_link_pin,
+     axis: [0, 1, 0]}
 
 # End stops at every URDF <limit>: bare numbers, taken in the unit of the joint they act on
 # (here revolute: N*m/rad and N*m*s/rad); the loader reads them without units.

@@ -28,6 +28,9 @@ mbd:
     - {joint: press_wheel_arm_pivot, spring: {stiffness: 100 N*m/rad, preload: -40 N*m,
                                               damping: 5 N*m*s/rad, rest: 0 rad}}
   stops: {stiffness: 1e6, damping: 2000}
+  loops:  # the study's pair press-wheel arm - coverer (config/planter.yaml)
+    - {joint: press_wheel_arm_coverer, link: press_wheel_arm, frame: coverer_link_pin,
+       axis: [0, 1, 0]}
   drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
   contact_bodies: [furrower, left_disc, right_disc, press_wheel, seed_tube]
   initial_joints:

@@ -182,6 +182,37 @@ void CouplingRecord::write(const StepStates& s, const StepWrenches& w) {
   if (!out_) throw CouplingError(path_ + ": writing the coupling record failed");
 }
 
+JointRecord::JointRecord(const std::string& path) : path_(path), out_(path) {
+  if (!out_) throw CouplingError(path + ": cannot write the joint record");
+}
+
+void JointRecord::write(std::int64_t step, const mbd::Multibody& mb) {
+  const std::vector<mbd::JointState> joints = mb.joint_states();
+  const std::vector<mbd::LoopState> loops = mb.loop_states();
+  if (!header_) {
+    out_ << "step,time";
+    for (const auto& j : joints)
+      out_ << "," << j.name << ".q," << j.name << ".qd," << j.name << ".effort";
+    for (const auto& l : loops) out_ << "," << l.joint << ".gap," << l.joint << ".misalignment";
+    out_ << "\n";
+    header_ = true;
+  }
+  char buf[32];
+  auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, ",%.17g", v);
+    out_ << buf;
+  };
+  out_ << step;
+  num(mb.time());
+  for (const auto& j : joints)
+    for (double v : {j.position, j.velocity, j.effort}) num(v);
+  for (const auto& l : loops)
+    for (double v : {l.gap, l.misalignment}) num(v);
+  out_ << "\n";
+  out_.flush();
+  if (!out_) throw CouplingError(path_ + ": writing the joint record failed");
+}
+
 void save_inputs(const std::string& dir, const std::string& case_text, const std::string& urdf_text,
                  const CoupledCase& c) {
   const fs::path in = fs::path(dir) / "inputs";

@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <cmath>
 #include <filesystem>
@@ -57,6 +58,20 @@ struct JointTerm {
   double a = 0.0, k = 0.0, c = 0.0;  // spring constant part P + k q0, stiffness, damping
   bool driven = false;
 };
+
+// A loop joint (multibody_settings.hpp) resolved to links: the pin and the axis in the COM
+// (principal) frames of `frame` and `link`, and two normals to the axis on `link`.
+struct LoopTerm {
+  std::string joint;
+  int link = 0, frame = 0;
+  Eigen::Vector3d pin_on_link, pin_on_frame;  // m, COM frames
+  Eigen::Vector3d axis_on_link, axis_on_frame, normal1, normal2;
+  Eigen::Matrix<double, 5, 1> impulse = Eigen::Matrix<double, 5, 1>::Zero();  // last step
+};
+
+// Fraction of a loop's position error removed per step (Baumgarte stabilisation at the velocity
+// level: J v' = -beta C / h, so C decays as (1 - beta)^n to first order).
+constexpr double kLoopCorrection = 0.5;
 
 btVector3 to_bt(const Eigen::Vector3d& v) {
   return btVector3(v.x(), v.y(), v.z());
@@ -154,6 +169,7 @@ struct Multibody::Impl {
   std::map<std::string, int> link_by_name;
   std::map<std::string, int> joint_by_name;  // movable joint -> link index
   std::vector<JointTerm> terms;              // joints with springs, stops, damping or drive
+  std::vector<LoopTerm> loops;
   std::unique_ptr<btMultiBody> body;
   int dofs = 0;
   double time = 0.0;
@@ -171,7 +187,16 @@ struct Multibody::Impl {
   void build(const urdf::ModelInterface& model, const std::string& mesh_root);
   void setup_bullet();
   void setup_terms();
+  void setup_loops();
   void validate_settings() const;
+  // Loop rows: J (5 per loop, dofs columns: relative velocity of the pin and relative angular
+  // velocity about the two normals) and the position error C (pin gap, axis misalignment).
+  void loop_rows(Eigen::MatrixXd& j, Eigen::VectorXd& c) const;
+  // Velocity of a point p (world) on link b per unit joint rate: columns of the linear and
+  // angular Jacobians (dofs columns).
+  void point_jacobian(int b, const Eigen::Vector3d& p, Eigen::MatrixXd& lin,
+                      Eigen::MatrixXd& ang) const;
+  Eigen::Vector3d origin_world(int i) const { return pos[i] + origin_offset(i); }
   void update_kinematics();
   void solve_joint_forces();
   int movable_link(const std::string& joint) const;
@@ -400,6 +425,84 @@ void Multibody::Impl::setup_terms() {
   for (const auto& [i, t] : by_link) terms.push_back(t);
 }
 
+void Multibody::Impl::setup_loops() {
+  for (const LoopJoint& spec : settings.loops) {
+    const std::string where = origin + ": loop joint " + quote(spec.joint) + ": ";
+    LoopTerm t;
+    t.joint = spec.joint;
+    for (const auto& [name, index] : {std::pair{&spec.link, &t.link}, {&spec.frame, &t.frame}}) {
+      const auto it = link_by_name.find(*name);
+      if (it == link_by_name.end()) {
+        std::vector<std::string> names;
+        for (const LinkInfo& L : links) names.push_back(L.name);
+        throw MbdError(where + "no link " + quote(*name) + "; links: " + join(names));
+      }
+      *index = it->second;
+    }
+    // The movable joints between each link and the root; identical chains: nothing to close.
+    auto chain = [&](int i) {
+      std::vector<int> dofs_of;
+      for (; i > 0; i = links[i].parent)
+        if (links[i].dof >= 0) dofs_of.push_back(links[i].dof);
+      return dofs_of;
+    };
+    if (chain(t.link) == chain(t.frame))
+      throw MbdError(where + "links " + quote(spec.link) + " and " + quote(spec.frame) +
+                     " move as one body (no movable joint between them); a loop joint must " +
+                     "join two links that move relative to each other");
+    const Eigen::Vector3d pin = origin_world(t.frame);
+    const Eigen::Vector3d axis = rot[t.frame] * links[t.frame].com_rotation.transpose() * spec.axis;
+    t.pin_on_frame = rot[t.frame].transpose() * (pin - pos[t.frame]);
+    t.pin_on_link = rot[t.link].transpose() * (pin - pos[t.link]);
+    t.axis_on_frame = rot[t.frame].transpose() * axis;
+    t.axis_on_link = rot[t.link].transpose() * axis;
+    const Eigen::Vector3d a = t.axis_on_link;
+    t.normal1 = a.unitOrthogonal();
+    t.normal2 = a.cross(t.normal1);
+    loops.push_back(t);
+  }
+}
+
+void Multibody::Impl::point_jacobian(int b, const Eigen::Vector3d& p, Eigen::MatrixXd& lin,
+                                     Eigen::MatrixXd& ang) const {
+  lin.setZero(3, dofs);
+  ang.setZero(3, dofs);
+  // A unit rate of the joint of ancestor j moves j's subtree rigidly: angular velocity
+  // w_j = R_j s_top, COM velocity v_j = R_j s_bottom (update_kinematics).
+  for (int j = b; j > 0; j = links[j].parent) {
+    if (links[j].dof < 0) continue;
+    const btMultibodyLink& link = body->getLink(j - 1);
+    const Eigen::Vector3d w = rot[j] * to_eigen(link.getAxisTop(0));
+    const Eigen::Vector3d v = rot[j] * to_eigen(link.getAxisBottom(0));
+    lin.col(links[j].dof) = v + w.cross(p - pos[j]);
+    ang.col(links[j].dof) = w;
+  }
+}
+
+void Multibody::Impl::loop_rows(Eigen::MatrixXd& j, Eigen::VectorXd& c) const {
+  const int rows = 5 * static_cast<int>(loops.size());
+  j.setZero(rows, dofs);
+  c.setZero(rows);
+  Eigen::MatrixXd lin_f, ang_f, lin_l, ang_l;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const LoopTerm& t = loops[i];
+    const int r = 5 * static_cast<int>(i);
+    const Eigen::Vector3d pin_f = pos[t.frame] + rot[t.frame] * t.pin_on_frame;
+    const Eigen::Vector3d pin_l = pos[t.link] + rot[t.link] * t.pin_on_link;
+    point_jacobian(t.frame, pin_f, lin_f, ang_f);
+    point_jacobian(t.link, pin_l, lin_l, ang_l);
+    j.block(r, 0, 3, dofs) = lin_f - lin_l;
+    c.segment<3>(r) = pin_f - pin_l;
+    const Eigen::Vector3d axis_l = rot[t.link] * t.axis_on_link;
+    const Eigen::Vector3d misalignment = axis_l.cross(rot[t.frame] * t.axis_on_frame);
+    const Eigen::Vector3d n[2] = {rot[t.link] * t.normal1, rot[t.link] * t.normal2};
+    for (int k = 0; k < 2; ++k) {
+      j.row(r + 3 + k) = n[k].transpose() * (ang_f - ang_l);
+      c[r + 3 + k] = n[k].dot(misalignment);
+    }
+  }
+}
+
 void Multibody::Impl::update_kinematics() {
   // Forward kinematics from Bullet's cached joint transforms (btMultiBody::forwardKinematics)
   // and the spatial velocity recursion w_i = w_p + R_i s_top qdot,
@@ -424,35 +527,51 @@ void Multibody::Impl::update_kinematics() {
 void Multibody::Impl::solve_joint_forces() {
   const int s = static_cast<int>(terms.size());
   for (double& e : effort) e = 0.0;
-  if (s == 0) return;
+  if (s == 0 && loops.empty()) return;
   const double h = settings.time_step;
-  // Columns of M^-1 for the joints with terms (valid for the configuration of this step: the
-  // ABA just cached its articulated inertias).
-  Eigen::MatrixXd a(dofs, s);
+  // Loop rows J and errors C, and B = M^-1 J^T (generalized impulse J^T mu per unit mu).
+  Eigen::MatrixXd jl;
+  Eigen::VectorXd cl;
+  loop_rows(jl, cl);
+  const int nl = static_cast<int>(jl.rows());
+  // Columns of M^-1 for the joints with terms, then B (valid for the configuration of this
+  // step: the ABA just cached its articulated inertias).
+  Eigen::MatrixXd a(dofs, s + nl);
   std::vector<btScalar> unit(6 + dofs, 0.0), out(6 + dofs, 0.0);
-  for (int c = 0; c < s; ++c) {
-    const int dof = links[terms[c].link].dof;
-    unit[6 + dof] = 1.0;
+  for (int c = 0; c < s + nl; ++c) {
+    if (c < s)
+      unit[6 + links[terms[c].link].dof] = 1.0;
+    else
+      for (int r = 0; r < dofs; ++r) unit[6 + r] = jl(c - s, r);
     body->calcAccelerationDeltasMultiDof(unit.data(), out.data(), delta_r, delta_v);
-    unit[6 + dof] = 0.0;
+    std::fill(unit.begin(), unit.end(), 0.0);
     for (int r = 0; r < dofs; ++r) a(r, c) = out[6 + r];
   }
+  Eigen::VectorXd v_all(dofs);
+  for (std::size_t i = 1; i < links.size(); ++i)
+    if (links[i].dof >= 0) v_all[links[i].dof] = body->getJointVel(static_cast<int>(i) - 1);
   Eigen::VectorXd v_free(s), q(s);
-  Eigen::MatrixXd a_ss(s, s);
+  Eigen::MatrixXd a_ss(s, s + nl);
   std::vector<int> side(s, 0);  // active stop: -1 lower, +1 upper
   const StopSettings& st = settings.stops;
   const bool stops = st.stiffness > 0.0 || st.damping > 0.0;
   for (int r = 0; r < s; ++r) {
     const LinkInfo& L = links[terms[r].link];
-    v_free[r] = body->getJointVel(terms[r].link - 1);
+    v_free[r] = v_all[L.dof];
     q[r] = body->getJointPos(terms[r].link - 1);
-    for (int c = 0; c < s; ++c) a_ss(r, c) = a(L.dof, c);
+    a_ss.row(r) = a.row(L.dof);
     if (stops && L.limited && !terms[r].driven) side[r] = q[r] < L.lower ? -1 : q[r] > L.upper;
   }
   const double v_target = settings.drive ? settings.drive->velocity(time + h) : 0.0;
-  Eigen::VectorXd lambda(s);
-  Eigen::MatrixXd m(s, s);
-  Eigen::VectorXd rhs(s);
+  const int n = s + nl;
+  Eigen::VectorXd lambda(n);
+  Eigen::MatrixXd m(n, n);
+  Eigen::VectorXd rhs(n);
+  // Loop rows: J (v_all + A lambda) = -beta C / h.
+  if (nl > 0) {
+    m.bottomRows(nl) = jl * a;
+    rhs.tail(nl) = -kLoopCorrection * cl / h - jl * v_all;
+  }
   for (int iteration = 0; iteration <= s; ++iteration) {
     for (int r = 0; r < s; ++r) {
       const JointTerm& t = terms[r];
@@ -474,7 +593,12 @@ void Multibody::Impl::solve_joint_forces() {
       m(r, r) += 1.0;
       rhs[r] = h * (f0 - k * q[r]) - h * g * v_free[r];
     }
-    lambda = m.partialPivLu().solve(rhs);
+    // With loops the rows of a planar loop are redundant (its pin cannot leave the plane):
+    // the rank-revealing solve takes the consistent least-norm impulses.
+    if (nl > 0)
+      lambda = m.completeOrthogonalDecomposition().solve(rhs);
+    else
+      lambda = m.partialPivLu().solve(rhs);
     const Eigen::VectorXd v_new = v_free + a_ss * lambda;
     bool changed = false;
     for (int r = 0; r < s; ++r) {
@@ -496,6 +620,7 @@ void Multibody::Impl::solve_joint_forces() {
       body->setJointVel(b, body->getJointVel(b) + dv[links[i].dof]);
     }
   for (int r = 0; r < s; ++r) effort[terms[r].link] = lambda[r] / h;
+  for (std::size_t i = 0; i < loops.size(); ++i) loops[i].impulse = lambda.segment<5>(s + 5 * i);
 }
 
 Multibody::Multibody(const std::string& urdf_xml, const std::string& origin,
@@ -509,6 +634,7 @@ Multibody::Multibody(const std::string& urdf_xml, const std::string& origin,
   impl_->setup_bullet();
   impl_->setup_terms();
   impl_->update_kinematics();
+  impl_->setup_loops();
 }
 
 Multibody Multibody::from_file(const std::string& urdf_path, const std::string& mesh_root,
@@ -619,6 +745,27 @@ JointState Multibody::joint_state(const std::string& joint) const {
   const int i = impl_->movable_link(joint);
   return {joint, impl_->body->getJointPos(i - 1), impl_->body->getJointVel(i - 1),
           impl_->effort[i]};
+}
+
+std::vector<LoopState> Multibody::loop_states() const {
+  const Impl& m = *impl_;
+  Eigen::MatrixXd j;
+  Eigen::VectorXd c;
+  m.loop_rows(j, c);
+  std::vector<LoopState> out;
+  for (std::size_t i = 0; i < m.loops.size(); ++i) {
+    const int r = 5 * static_cast<int>(i);
+    const LoopTerm& t = m.loops[i];
+    const Eigen::Vector3d axis_l = m.rot[t.link] * t.axis_on_link;
+    const Eigen::Vector3d axis_f = m.rot[t.frame] * t.axis_on_frame;
+    LoopState s;
+    s.joint = t.joint;
+    s.gap = c.segment<3>(r).norm();
+    s.misalignment = std::atan2(axis_l.cross(axis_f).norm(), axis_l.dot(axis_f));
+    s.force = t.impulse.head<3>() / m.settings.time_step;
+    out.push_back(s);
+  }
+  return out;
 }
 
 void Multibody::set_joint_position(const std::string& joint, double q) {

@@ -72,6 +72,23 @@ JointSpring read_spring(const ConfigNode& entry) {
   return s;
 }
 
+LoopJoint read_loop(const ConfigNode& entry) {
+  LoopJoint loop;
+  for (const char* key : {"joint", "link", "frame"})
+    if (entry.get_string(key).empty()) throw entry.error(key, "must not be empty");
+  loop.joint = entry.get_string("joint");
+  loop.link = entry.get_string("link");
+  loop.frame = entry.get_string("frame");
+  if (loop.link == loop.frame)
+    throw entry.error("frame", "is the loop's link '" + loop.link + "'; a loop joins two links");
+  const auto a =
+      entry.get_quantity_list("axis", Dimension::kDimensionless, Range::closed(-1.0, 1.0), 3);
+  loop.axis = Eigen::Vector3d(a[0], a[1], a[2]);
+  if (!(loop.axis.norm() > 1e-9)) throw entry.error("axis", "has no direction (all zero)");
+  loop.axis.normalize();
+  return loop;
+}
+
 }  // namespace
 
 double DriveProfile::velocity(double t) const {
@@ -114,6 +131,16 @@ MultibodySettings load_multibody_settings(const ConfigNode& root) {
         throw d.error("joint", "joint '" + drive.joint +
                                    "' has a spring in `joints`; a driven joint cannot have one");
     s.drive = drive;
+  }
+
+  if (root.has("loops")) {
+    for (const ConfigNode& entry : root.children("loops")) {
+      LoopJoint loop = read_loop(entry);
+      for (const LoopJoint& other : s.loops)
+        if (other.joint == loop.joint)
+          throw entry.error("joint", "loop joint '" + loop.joint + "' is listed twice");
+      s.loops.push_back(loop);
+    }
   }
   return s;
 }

@@ -20,7 +20,9 @@ SeedMeter::SeedMeter(int cells, double spacing, double first_release_at)
   next_ = first_release_at * pitch_;
 }
 
-double SeedMeter::wheel_speed(double v) const { return 2.0 * M_PI * v / (cells_ * spacing_); }
+double SeedMeter::wheel_speed(double v) const {
+  return 2.0 * M_PI * v / (cells_ * spacing_);
+}
 
 std::vector<SeedRelease> SeedMeter::advance(double t, double dt, double v0, double v1) {
   if (!(dt >= 0 && v0 >= 0 && v1 >= 0 && std::isfinite(dt + v0 + v1)))

@@ -7,9 +7,9 @@
 // before its next step, /clock stops, and coupling/paused (std_msgs/Bool, latched) tells
 // dem_node, whose step timeout then does not run. A paused mbd_node whose master has been gone
 // for ~step_timeout stops with an error (nobody can resume it).
-// Writes <output_dir>/coupling.csv and <output_dir>/inputs/. Exit 0 at the end of the run, 1 with a
-// message naming the topic or parameter on any error (a wrong step, a missing body, a peer
-// that is gone or silent past ~step_timeout).
+// Writes <output_dir>/coupling.csv, joints.csv (coupled_run.hpp) and <output_dir>/inputs/. Exit 0
+// at the end of the run, 1 with a message naming the topic or parameter on any error (a wrong step,
+// a missing body, a peer that is gone or silent past ~step_timeout).
 #include <ros/master.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -50,6 +50,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   vp::coupling::MbdSide mbd(p.coupled, p.robot_description, "robot_description", p.package_root);
   vp::coupling::save_inputs(p.output_dir, p.case_yaml, p.robot_description, p.coupled);
   vp::coupling::CouplingRecord record(p.output_dir + "/coupling.csv");
+  vp::coupling::JointRecord joint_record(p.output_dir + "/joints.csv");
 
   ros::Publisher states_pub =
       nh.advertise<virtual_planter::BodyStates>("coupling/body_states", 10, /*latch=*/true);
@@ -111,6 +112,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const vp::coupling::StepWrenches w = vp::ros_io::from_msg(*reply);
     mbd.apply(w);
     record.write(s, w);
+    joint_record.write(s.step, mbd.multibody());
     // /clock and joint_states at ~frame_rate Hz of sim time: every node with use_sim_time
     // listens to /clock, so a message per step would wake dem_node's threads thousands of
     // times a second in the middle of its OpenMP work.
@@ -124,8 +126,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     }
   }
   ROS_INFO(
-      "mbd_node: done, %lld steps to t = %g s, coupling loop %.3f s; wrote %s/coupling.csv "
-      "and inputs/",
+      "mbd_node: done, %lld steps to t = %g s, coupling loop %.3f s; wrote %s/coupling.csv, "
+      "joints.csv and inputs/",
       static_cast<long long>(mbd.step_count()), mbd.multibody().time(),
       (ros::WallTime::now() - start).toSec(), p.output_dir.c_str());
   return 0;

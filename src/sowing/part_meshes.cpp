@@ -249,6 +249,10 @@ std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const Plante
   };
   parts.push_back({"press_wheel_arm", merge_meshes(plate(1.0), plate(-1.0))});
   parts.push_back({"press_wheel", disc_mesh(p.diameter, p.width, p.segments)});
+  const CovererLinkGeometry& k = g.coverer_link;
+  parts.push_back({"coverer_link", box_mesh({-layout.coverer_link_length - 0.5 * k.height,
+                                             -0.5 * k.width, -0.5 * k.height},
+                                            {0.5 * k.height, 0.5 * k.width, 0.5 * k.height})});
   const SeedTubeGeometry& t = g.seed_tube;
   parts.push_back({"seed_tube",
                    tube_mesh({-t.inlet_u, 0.0, t.inlet_height}, {-t.outlet_u, 0.0, t.outlet_height},

@@ -292,6 +292,44 @@ PlanterLayout compute_layout(const PlanterGeometry& g, const Fail& fail) {
   if (overlap(wheel_rect, share_rect))
     fail("press_wheel", "arm_length", "puts the press wheel into the furrower");
 
+  // ---- coverer link: the four-bar's coupler from the disc hub to the press-wheel arm ----
+  const CovererLinkGeometry& k = g.coverer_link;
+  if (k.arm_pin > p.arm_length)
+    fail("coverer_link", "arm_pin",
+         mm(k.arm_pin) + " is off the press-wheel arm (arm_length " + mm(p.arm_length) + ")");
+  l.arm_pin = (k.arm_pin / p.arm_length) * l.press_wheel_center;
+  const Eigen::Vector2d pin_arm = arm_pose.apply(xz(l.arm_pin));
+  const Eigen::Vector2d d = pin_arm - disc_c;
+  l.coverer_link_length = d.norm();
+  l.coverer_link_pitch = std::atan2(d.y(), -d.x());
+  const Eigen::Vector2d along = d / l.coverer_link_length;
+  // sin of the angle between the link and a crank (pivot -> pin): 0 at a toggle position.
+  auto transmission = [&along](const Eigen::Vector2d& crank) {
+    return std::abs(along.x() * crank.y() - along.y() * crank.x()) / crank.norm();
+  };
+  const double toggle = std::sin(15.0 * kDeg);
+  if (transmission(disc_c - cov_pose.p) < toggle || transmission(pin_arm - arm_pose.p) < toggle)
+    fail("coverer_link", "arm_pin",
+         mm(k.arm_pin) + " puts the coverer link within 15 deg of the line of the coverer " +
+             "linkage or of the arm: the four-bar would be near a toggle position");
+  if (0.5 * k.width + kClearance > disc_inner_y)
+    fail("coverer_link", "width",
+         mm(k.width) + " does not fit between the discs (inner edges " + mm(disc_inner_y) +
+             " from the centre line, less " + mm(kClearance) + " clearance)");
+  const Rect2 link_rect{0.5 * (disc_c + pin_arm),
+                        along,
+                        {-along.y(), along.x()},
+                        0.5 * l.coverer_link_length,
+                        0.5 * k.height};
+  if (overlap(link_rect, rb_rect) || overlap(link_rect, fb_rect))
+    fail("coverer_link", "arm_pin", mm(k.arm_pin) + " makes the coverer link cut a beam");
+  // Distance from the wheel's centre to the link's axis segment.
+  const double t = std::clamp((wheel_c - disc_c).dot(along), 0.0, l.coverer_link_length);
+  if ((disc_c + t * along - wheel_c).norm() < r_wheel + 0.5 * k.height + kClearance)
+    fail("coverer_link", "arm_pin",
+         mm(k.arm_pin) + " makes the coverer link cut the press wheel (it must pass " +
+             mm(kClearance) + " clear of the wheel's rim)");
+
   // ---- seed tube: behind the share and the shank, below the beam ----
   const SeedTubeGeometry& st = g.seed_tube;
   if (st.outlet_height >= f.share_height)
@@ -417,6 +455,11 @@ PlanterGeometry read_geometry(const ConfigNode& pl) {
   pg.width = length(p, "width", Range::closed(0.005, 0.5));
   pg.sinkage = length(p, "sinkage", Range::closed(0.0, 0.1));
   pg.segments = segments(p, "segments");
+
+  const ConfigNode k = pl.child("coverer_link");
+  g.coverer_link.arm_pin = length(k, "arm_pin");
+  g.coverer_link.width = length(k, "width", Range::closed(0.002, 0.2));
+  g.coverer_link.height = length(k, "height", Range::closed(0.002, 0.2));
 
   const ConfigNode t = pl.child("seed_tube");
   SeedTubeGeometry& tg = g.seed_tube;

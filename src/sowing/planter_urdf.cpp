@@ -83,12 +83,20 @@ const PartMesh& part_named(const std::vector<PartMesh>& parts, const std::string
 }  // namespace
 
 const std::vector<std::string>& planter_joint_names() {
-  static const std::vector<std::string> names{"traction_x",           "hanger",
-                                              "furrower_mount",       "meter_mount",
-                                              "metering_wheel_shaft", "rear_beam_mount",
-                                              "coverer_pivot",        "left_disc_axle",
-                                              "right_disc_axle",      "press_wheel_arm_pivot",
-                                              "press_wheel_axle",     "seed_tube_mount"};
+  static const std::vector<std::string> names{"traction_x",
+                                              "hanger",
+                                              "furrower_mount",
+                                              "meter_mount",
+                                              "metering_wheel_shaft",
+                                              "rear_beam_mount",
+                                              "coverer_pivot",
+                                              "left_disc_axle",
+                                              "right_disc_axle",
+                                              "press_wheel_arm_pivot",
+                                              "press_wheel_axle",
+                                              "coverer_link_front",
+                                              "coverer_link_pin_mount",
+                                              "seed_tube_mount"};
   return names;
 }
 
@@ -107,7 +115,9 @@ std::string planter_urdf_text(const PlanterGeometry& g, const PlanterLayout& l,
       << "     config/planter.yaml (section planter); do not edit, regenerate. SI units.\n"
       << "     Working pose: hanger on its lower limit (share tip at z = -"
       << format_number(g.sowing_depth) << " m), other joints at 0.\n"
-      << "     Left out (not a tree): the study's pair press-wheel arm - coverer. -->\n"
+      << "     The study's pair press-wheel arm - coverer closes a loop (not a tree): the frame\n"
+      << "     coverer_link_pin is pinned to press_wheel_arm by config/planter.yaml's `loops`. "
+         "-->\n"
       << "<robot name=\"virtual_planter\">\n"
       << "  <material name=\"steel\"><color rgba=\"0.6 0.62 0.65 1\"/></material>\n"
       << "  <link name=\"world\"/>\n";
@@ -152,6 +162,12 @@ std::string planter_urdf_text(const PlanterGeometry& g, const PlanterLayout& l,
   write_joint(out, "press_wheel_axle", "continuous", "press_wheel_arm", "press_wheel",
               l.press_wheel_center, kZero, &kAxisY, nullptr);
   link("press_wheel");
+  write_joint(out, "coverer_link_front", "continuous", "coverer_linkage", "coverer_link",
+              l.coverer_hub, {0.0, l.coverer_link_pitch, 0.0}, &kAxisY, nullptr);
+  link("coverer_link");
+  write_joint(out, "coverer_link_pin_mount", "fixed", "coverer_link", "coverer_link_pin",
+              {-l.coverer_link_length, 0.0, 0.0}, kZero, nullptr, nullptr);
+  out << "  <link name=\"coverer_link_pin\"/>\n";
   write_joint(out, "seed_tube_mount", "fixed", "furrower", "seed_tube", kZero, kZero, nullptr,
               nullptr);
   link("seed_tube");

@@ -2,7 +2,8 @@
 // Runs a coupled DEM-MBD case in one process (coupled_run.hpp), the same problem the ROS nodes
 // run over topics: the DEM time step at start (coupled_case.hpp), progress on the console, the
 // lost particles of the bed making and of the run at the end (lost_particles.hpp),
-// DIR/coupling.csv (every body's state and wrench per step), DIR/seeds.csv (with dem.seeds: every
+// DIR/coupling.csv (every body's state and wrench per step), DIR/joints.csv (every joint's
+// and loop joint's state per step), DIR/seeds.csv (with dem.seeds: every
 // seed's trajectory at dem.output.seed_state_rate, coupled_run.hpp), DIR/summary.json and
 // DIR/inputs/. --plain runs the case without its cost control (dem.sleep and dem.stream: the whole
 // bed, every particle awake), --bed-seed the bed of another random seed (dem.bed.seed), both for
@@ -69,12 +70,14 @@ int main(int argc, char** argv) {
     vp::coupling::DemSide dem(c, vp::mbd::collision_shapes(urdf, c.urdf_file, root),
                               [&](const std::string& line) { std::cout << "  " << line << "\n"; });
     vp::coupling::CouplingRecord record((fs::path(output) / "coupling.csv").string());
+    vp::coupling::JointRecord joints((fs::path(output) / "joints.csv").string());
     std::optional<vp::coupling::SeedRecord> seeds;
     if (!c.dem.seeds_file.empty()) seeds.emplace((fs::path(output) / "seeds.csv").string());
     const double t_start = elapsed();
     double last = t_start;
     vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto& w) {
       record.write(s, w);
+      joints.write(s.step, mbd.multibody());
       if (seeds && vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate))
         seeds->write(w.end_time, dem.seeds());
       if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
@@ -95,7 +98,7 @@ int main(int argc, char** argv) {
               << dem.simulation().particles().size() << " spheres, coupling loop "
               << elapsed() - t_start << " s, " << dem.simulation().neighbor_builds()
               << " neighbour builds, " << dem.simulation().wall_builds()
-              << " wall-list builds; wrote " << output << "/coupling.csv"
+              << " wall-list builds; wrote " << output << "/coupling.csv, joints.csv"
               << (seeds ? ", seeds.csv" : "") << ", summary.json and inputs/\n"
               << vp::dem::lost_particles_line("bed making", dem.bed_lost_particles()) << "\n"
               << vp::dem::lost_particles_line("coupled run", dem.simulation().lost_particles())

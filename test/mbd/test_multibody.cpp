@@ -647,3 +647,112 @@ TEST(Multibody, ChainUnderGravityConservesEnergyToFirstOrder) {
   EXPECT_LT(coarse / scale, 2e-3);
   EXPECT_NEAR(coarse / fine, 2.0, 0.1);
 }
+
+namespace {
+
+// A parallelogram four-bar in the x-z plane: two equal cranks hang from pivots 0.6 m apart,
+// the coupler rides on crank_a's tip and its far end (the massless frame coupler_pin) is
+// pinned to crank_b's tip by a loop joint about y.
+const double kCrank = 0.5, kSpan = 0.6, kCrankMass = 1.0, kCouplerMass = 2.0, kCrankIyy = 1e-3;
+
+std::string four_bar_urdf() {
+  const std::string crank = inertial(kCrankMass, {0, 0, -kCrank}, {0, 0, 0}, {1e-3, 1e-3, 1e-3});
+  return robot(
+      link("world") + link("crank_a", crank) + link("crank_b", crank) +
+      link("coupler", inertial(kCouplerMass, {kSpan / 2, 0, 0}, {0, 0, 0}, {1e-3, 0.06, 0.06})) +
+      link("coupler_pin") +
+      joint("pa", "continuous", "world", "crank_a", "<origin xyz='0 0 2'/><axis xyz='0 1 0'/>") +
+      joint("pb", "continuous", "world", "crank_b",
+            "<origin xyz='" + std::to_string(kSpan) + " 0 2'/><axis xyz='0 1 0'/>") +
+      joint("pc", "continuous", "crank_a", "coupler",
+            "<origin xyz='0 0 -" + std::to_string(kCrank) + "'/><axis xyz='0 1 0'/>") +
+      joint("pin_mount", "fixed", "coupler", "coupler_pin",
+            "<origin xyz='" + std::to_string(kSpan) + " 0 0'/>"));
+}
+
+MultibodySettings four_bar_settings() {
+  MultibodySettings s;
+  s.loops.push_back({"loop", "crank_b", "coupler_pin", Eigen::Vector3d::UnitY()});
+  return s;
+}
+
+}  // namespace
+
+TEST(Multibody, LoopJointClosesAParallelogramFourBar) {
+  // The coupler translates on a circle of radius L without turning, so the linkage is one
+  // pendulum: T = 2 pi sqrt(I_eff / (M g L)) (1 + theta0^2 / 16),
+  //   I_eff = 2 (I_yy + m_crank L^2) + m_coupler L^2,  M = 2 m_crank + m_coupler.
+  Multibody mb(four_bar_urdf(), "four_bar.urdf", "", four_bar_settings());
+  const double theta0 = 0.02;
+  mb.set_joint_position("pa", theta0);
+  mb.set_joint_position("pb", theta0);
+  mb.set_joint_position("pc", -theta0);
+  const double i_eff =
+      2 * (kCrankIyy + kCrankMass * kCrank * kCrank) + kCouplerMass * kCrank * kCrank;
+  const double period = 2 * M_PI *
+                        std::sqrt(i_eff / ((2 * kCrankMass + kCouplerMass) * kG * kCrank)) *
+                        (1 + theta0 * theta0 / 16);
+  std::vector<double> crossings;
+  double q_prev = theta0, worst_gap = 0.0, worst_turn = 0.0, worst_split = 0.0;
+  const double h = mb.time_step();
+  while (mb.time() < 10.5 * period) {
+    mb.step();
+    const double qa = mb.joint_state("pa").position, qb = mb.joint_state("pb").position;
+    if (q_prev > 0 && qa <= 0) crossings.push_back(mb.time() - h * qa / (qa - q_prev));
+    q_prev = qa;
+    const auto loop = mb.loop_states().at(0);
+    worst_gap = std::max(worst_gap, loop.gap);
+    worst_turn = std::max(worst_turn, std::abs(qa + mb.joint_state("pc").position));
+    worst_split = std::max(worst_split, std::abs(qa - qb));
+  }
+  ASSERT_GE(crossings.size(), 10u);
+  const double measured = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double rel = std::abs(measured / period - 1);
+  std::printf(
+      "four-bar: T theory %.6f s, measured %.6f s (%.1e); worst pin gap %.2e m, coupler turn "
+      "%.2e rad, crank split %.2e rad\n",
+      period, measured, rel, worst_gap, worst_turn, worst_split);
+  EXPECT_LT(rel, 1e-3);
+  EXPECT_LT(worst_gap, 1e-6);  // m
+  EXPECT_LT(worst_turn, 1e-5);
+  EXPECT_LT(worst_split, 1e-5);
+  EXPECT_EQ(mb.loop_states().at(0).joint, "loop");
+  EXPECT_LT(mb.loop_states().at(0).misalignment, 1e-9);
+}
+
+TEST(Multibody, LoopJointCarriesTheStaticLoad) {
+  // A spring on pa holds the four-bar at rest: P - k q = M g L sin q (the tips sit at
+  // z = 2 - L cos q). crank_b, free on its pivot, is held by the pin alone: the pin's force on
+  // it (-force, at its tip r = (-L sin q, 0, -L cos q) from pb) balances its weight's moment,
+  // (r x -F)_y = m g L sin q.
+  MultibodySettings s = four_bar_settings();
+  const double k = 40.0, preload = 10.0;
+  const double m_total = 2 * kCrankMass + kCouplerMass;
+  s.springs.push_back({"pa", k, preload, 4.0, 0.0, JointUnits::kAngular});
+  Multibody mb(four_bar_urdf(), "four_bar.urdf", "", s);
+  while (mb.time() < 8.0) mb.step();
+  double q = 0.0;  // Newton on f(q) = P - k q - M g L sin q
+  for (int it = 0; it < 50; ++it)
+    q -= (preload - k * q - m_total * kG * kCrank * std::sin(q)) /
+         (-k - m_total * kG * kCrank * std::cos(q));
+  const auto loop = mb.loop_states().at(0);
+  const Eigen::Vector3d r(-kCrank * std::sin(q), 0, -kCrank * std::cos(q));
+  const double moment = r.cross(-loop.force).y();
+  std::printf(
+      "four-bar statics: theory %.6f rad, settled %.6f rad; pin moment on crank_b %.6f N*m "
+      "(weight's %.6f)\n",
+      q, mb.joint_state("pa").position, moment, kCrankMass * kG * kCrank * std::sin(q));
+  EXPECT_NEAR(mb.joint_state("pa").position, q, 1e-5);
+  EXPECT_NEAR(mb.joint_state("pb").position, q, 1e-5);
+  EXPECT_LT(loop.gap, 1e-8);
+  EXPECT_NEAR(moment, kCrankMass * kG * kCrank * std::sin(q), 1e-4);
+}
+
+TEST(Multibody, LoopJointBadInputNamesTheLoop) {
+  MultibodySettings s;
+  s.loops.push_back({"bad", "crank_b", "no_such_link", Eigen::Vector3d::UnitY()});
+  EXPECT_NE(error_of(four_bar_urdf(), s).find("loop joint 'bad': no link 'no_such_link'"),
+            std::string::npos);
+  s.loops[0] = {"same", "coupler", "coupler_pin", Eigen::Vector3d::UnitY()};
+  EXPECT_NE(error_of(four_bar_urdf(), s).find("move as one body"), std::string::npos);
+}

@@ -29,6 +29,8 @@ joints:
     spring: {stiffness: 5}
 stops: {stiffness: 1e5, damping: 100}
 drive: {joint: traction, speed: 4 km/h, ramp_time: 200 ms}
+loops:
+  - {joint: arm_coverer, link: press_wheel_arm, frame: coverer_link_pin, axis: [0, 2e-1, 0]}
 other_section: {anything: 1}
 )";
 
@@ -75,6 +77,11 @@ TEST(MultibodySettings, FullFileReadsInSi) {
   EXPECT_EQ(s.drive->joint, "traction");
   EXPECT_DOUBLE_EQ(s.drive->speed, 4 / 3.6);
   EXPECT_DOUBLE_EQ(s.drive->ramp_time, 0.2);
+  ASSERT_EQ(s.loops.size(), 1u);
+  EXPECT_EQ(s.loops[0].joint, "arm_coverer");
+  EXPECT_EQ(s.loops[0].link, "press_wheel_arm");
+  EXPECT_EQ(s.loops[0].frame, "coverer_link_pin");
+  EXPECT_EQ(s.loops[0].axis, Eigen::Vector3d(0, 1, 0));  // normalised
   // The loader leaves the rest of the file to its caller's check_all_used.
   try {
     root.check_all_used();
@@ -88,6 +95,7 @@ TEST(MultibodySettings, OptionalSections) {
   const MultibodySettings s = load_multibody_settings(ConfigNode::load_string(kHead, "s.yaml"));
   EXPECT_TRUE(s.springs.empty());
   EXPECT_FALSE(s.drive.has_value());
+  EXPECT_TRUE(s.loops.empty());
   EXPECT_EQ(s.stops.stiffness, 0.0);
 }
 
@@ -138,6 +146,15 @@ TEST(MultibodySettings, BadEntriesNameTheKeyPath) {
   contains(error_of(kHead + "joints:\n  - {joint: t, spring: {stiffness: 3}}\n" +
                     "drive: {joint: t, speed: 1, ramp_time: 1}\n"),
            "drive.joint");
+  const std::string loop = kHead + "loops:\n  - {joint: j, link: a, frame: ";
+  contains(error_of(loop + "a, axis: [0, 1, 0]}\n"), "loops[0].frame");
+  contains(error_of(loop + "b, axis: [0, 0, 0]}\n"), "has no direction");
+  contains(error_of(loop + "b, axis: [0, 2, 0]}\n"), "loops[0].axis");
+  contains(error_of(loop + "b, axis: [0, 1]}\n"), "loops[0].axis");
+  contains(error_of(loop + "'', axis: [0, 1, 0]}\n"), "loops[0].frame");
+  contains(
+      error_of(loop + "b, axis: [0, 1, 0]}\n  - {joint: j, link: c, frame: d, axis: [1, 0, 0]}\n"),
+      "listed twice");
 }
 
 TEST(MultibodySettings, UnknownKeysAreLeftToCheckAllUsed) {

@@ -161,6 +161,8 @@ TEST(PartMeshes, EveryPartIsAClosedSolidOfItsAnalyticVolume) {
        2.0 * g.press_wheel.arm_length * g.press_wheel.arm_thickness * g.press_wheel.arm_height},
       {"press_wheel",
        cylinder_volume(g.press_wheel.diameter, g.press_wheel.width, g.press_wheel.segments)},
+      {"coverer_link", (l.coverer_link_length + g.coverer_link.height) * g.coverer_link.width *
+                           g.coverer_link.height},
       {"seed_tube", seed_tube_volume(g.seed_tube)}};
   ASSERT_EQ(parts.size(), analytic.size());
   for (const PartMesh& p : parts) {

@@ -100,7 +100,7 @@ TEST(PlanterUrdf, CommittedFilesAreWhatTheGeneratorMakesOfTheConfig) {
   // Deterministic: twice the same bytes.
   EXPECT_EQ(read_bytes(a.path / "planter.urdf"), read_bytes(b.path / "planter.urdf"));
   const std::set<std::string> generated = stl_names(a.path / "meshes");
-  EXPECT_EQ(generated.size(), 12u);
+  EXPECT_EQ(generated.size(), 13u);
   for (const std::string& name : generated)
     EXPECT_EQ(read_bytes(a.path / "meshes" / name), read_bytes(b.path / "meshes" / name)) << name;
   // Identical to the committed model; regenerate with
@@ -205,6 +205,8 @@ TEST(PlanterUrdf, ParsesWithTheExpectedTree) {
       {"right_disc_axle", urdf::Joint::CONTINUOUS, "coverer_linkage", "right_disc"},
       {"press_wheel_arm_pivot", urdf::Joint::REVOLUTE, "rear_beam", "press_wheel_arm"},
       {"press_wheel_axle", urdf::Joint::CONTINUOUS, "press_wheel_arm", "press_wheel"},
+      {"coverer_link_front", urdf::Joint::CONTINUOUS, "coverer_linkage", "coverer_link"},
+      {"coverer_link_pin_mount", urdf::Joint::FIXED, "coverer_link", "coverer_link_pin"},
       {"seed_tube_mount", urdf::Joint::FIXED, "furrower", "seed_tube"}};
   EXPECT_EQ(model->joints_.size(), expected.size());
   ASSERT_EQ(planter_joint_names().size(), expected.size());
@@ -242,8 +244,8 @@ TEST(PlanterUrdf, InertialsAreTheMeshesInSteel) {
   EXPECT_EQ(g.density, 7850.0);
   int links = 0;
   for (const auto& [name, link] : model->links_) {
-    if (name == "world") {
-      EXPECT_FALSE(link->inertial);
+    if (name == "world" || name == "coverer_link_pin") {  // frames
+      EXPECT_FALSE(link->inertial || link->visual) << name;
       continue;
     }
     SCOPED_TRACE(name);
@@ -275,7 +277,7 @@ TEST(PlanterUrdf, InertialsAreTheMeshesInSteel) {
     // Triangle inequality of principal moments (a physical rigid body).
     EXPECT_LE(eig.maxCoeff(), eig.sum() - eig.maxCoeff() + 1e-12);
   }
-  EXPECT_EQ(links, 12);
+  EXPECT_EQ(links, 13);
 }
 
 TEST(PlanterUrdf, HangerLowerLimitPutsTheShareTipAtSowingDepth) {
@@ -300,7 +302,7 @@ TEST(PlanterUrdf, HangerLowerLimitPutsTheShareTipAtSowingDepth) {
     // Everything else above the soil, but the discs at their working depth and the press wheel
     // on the surface (polygonal rims: within a chord's sagitta).
     for (const auto& [name, link] : model->links_) {
-      if (name == "world" || name == "furrower") continue;
+      if (name == "world" || name == "furrower" || name == "coverer_link_pin") continue;
       const double z = lowest_world_z(*model, name, q);
       if (name == "left_disc" || name == "right_disc")
         EXPECT_NEAR(z, -g.coverer.working_depth, 1e-3) << name;
@@ -317,6 +319,17 @@ TEST(PlanterUrdf, HangerLowerLimitPutsTheShareTipAtSowingDepth) {
       } else
         EXPECT_GT(z, 0.0) << name;
     }
+  }
+  // The loop joint's two pins meet in the working pose: coverer_link_pin lies on the arm's line
+  // from its pivot to the axle, arm_pin from the pivot.
+  for (double hanger_q : {hanger->limits->lower, 0.1}) {
+    const std::map<std::string, double> q{{"hanger", hanger_q}};
+    const Eigen::Vector3d pivot = world_pose(*model, "press_wheel_arm", q).translation();
+    const Eigen::Vector3d axle = world_pose(*model, "press_wheel", q).translation();
+    const Eigen::Vector3d pin = world_pose(*model, "coverer_link_pin", q).translation();
+    const Eigen::Vector3d on_arm =
+        pivot + (g.coverer_link.arm_pin / g.press_wheel.arm_length) * (axle - pivot);
+    EXPECT_LT((pin - on_arm).norm(), 1e-8);
   }
   // On the upper stop the share is lifted (shallower).
   const std::map<std::string, double> up{{"hanger", hanger->limits->upper}};
@@ -397,4 +410,12 @@ TEST(PlanterGeometryConfig, IntersectingPartsNameTheKey) {
   // Traction frame so low that the beams touch the soil.
   e = error_of(config_with("origin_height: 450 mm", "origin_height: 200 mm"));
   EXPECT_NE(e.find("planter."), std::string::npos) << e;
+  // Coverer link: its pin off the arm, too wide for the gap between the discs, and near a
+  // toggle (pinned next to the arm's pivot, the link nearly along the arm... or the linkage).
+  e = error_of(config_with("arm_pin: 100 mm", "arm_pin: 350 mm"));
+  EXPECT_NE(e.find("planter.coverer_link.arm_pin"), std::string::npos) << e;
+  EXPECT_NE(e.find("off the press-wheel arm"), std::string::npos) << e;
+  e = error_of(config_with("    width: 20 mm                # (pivot", "    width: 90 mm #"));
+  EXPECT_NE(e.find("planter.coverer_link.width"), std::string::npos) << e;
+  EXPECT_NE(e.find("between the discs"), std::string::npos) << e;
 }

@@ -51,6 +51,21 @@ class CouplingRecord {
   std::ofstream out_;
 };
 
+// The multibody's joints as CSV, one row per step, after the step (time t_k + h):
+//   step,time,<joint>.q,<joint>.qd,<joint>.effort,...,<loop>.gap,<loop>.misalignment,...
+// for every movable joint (rad or m, rad/s or m/s, N*m or N: multibody.hpp) and every loop
+// joint (gap m, misalignment rad), in the multibody's order; 17 significant digits.
+class JointRecord {
+ public:
+  explicit JointRecord(const std::string& path);  // CouplingError if it cannot be written
+  void write(std::int64_t step, const mbd::Multibody& mb);
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  bool header_ = false;
+};
+
 // Every seed's trajectory as CSV, one row per seed and write:
 //   time,seed,shape,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz
 // (centre of mass, orientation body -> world, velocities; SI units, world frame, 17 digits).

@@ -28,6 +28,13 @@
 //      released and the system solved again.
 //   3. The drive joint d is one more row of the same system, the equality v'_d = v(t + h):
 //      its impulse is exactly the force that keeps the prescribed speed (no force limit).
+//   3b. Loop joints (settings.loops) add five rows each, J v' = -beta C / h: J the relative
+//      velocity of the pin (3 rows) and the relative angular velocity about two normals to
+//      the hinge axis (2 rows), from the joints' spatial axes; C the pin's gap and the axes'
+//      misalignment; beta = 0.5 (Baumgarte stabilisation, Baumgarte 1972; the error halves each
+//      step). Their impulses mu enter as generalized impulses J^T mu, solved with the joint
+//      rows in one system; a planar loop's out-of-plane rows are redundant and the
+//      rank-revealing (complete orthogonal decomposition) solve takes the least-norm impulses.
 //   4. Positions: q' = q + h v' (Bullet stepPositionsMultiDof).
 // Reported effort (joint_states) = lambda / h: the spring + stop + damping force of the last
 // step, or the drive force on the driven joint (N*m or N).
@@ -67,6 +74,14 @@ struct JointState {
   double effort = 0.0;    // N*m or N: spring + stop + damping (or drive) force of the last step
 };
 
+// A loop joint (multibody_settings.hpp) after the last step.
+struct LoopState {
+  std::string joint;
+  double gap = 0.0;           // m, distance between the pin on `frame` and the pin on `link`
+  double misalignment = 0.0;  // rad, angle between the two links' hinge axes
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, world, on `frame` (on `link`: -force)
+};
+
 class Multibody {
  public:
   // urdf_xml: the URDF text; origin: its file name for messages. Throws MbdError for a
@@ -103,6 +118,8 @@ class Multibody {
   LinkState link_state(int link) const;
   std::vector<JointState> joint_states() const;
   JointState joint_state(const std::string& joint) const;  // MbdError for an unknown name
+  // Loop joints in settings order.
+  std::vector<LoopState> loop_states() const;
 
   // Initial configuration (rad or m; velocity rad/s or m/s); MbdError for an unknown joint.
   void set_joint_position(const std::string& joint, double q);

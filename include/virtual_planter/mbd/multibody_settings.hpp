@@ -18,6 +18,9 @@
 //       spring: {stiffness: 40 N*m/rad, preload: 12 N*m, damping: 2 N*m*s/rad, rest: 0 rad}
 //   stops: {stiffness: 1e5, damping: 100}
 //   drive: {joint: traction, speed: 1.11 m/s, ramp_time: 0.2 s}   # optional
+//   loops:                                    # optional: revolute pairs closing the URDF tree
+//     - {joint: press_wheel_arm_coverer, link: press_wheel_arm, frame: coverer_link_pin,
+//        axis: [0, 1, 0]}
 // In a spring only `stiffness` is required; preload, damping and rest default to 0. A spring
 // whose values carry units must use one family throughout (angular or linear); bare numbers
 // fit either and are taken in the SI unit of the joint they end up on.
@@ -66,6 +69,18 @@ struct StopSettings {
   double damping = 0.0;    // c_s >= 0, N*m*s/rad (prismatic N*s/m)
 };
 
+// A revolute pair that URDF (a tree) cannot hold: the origin of link `frame` (usually a
+// massless frame on a fixed joint) stays pinned to link `link` where it is in the URDF's zero
+// configuration, and the two turn relative to each other only about `axis` (in `frame`'s
+// coordinates, normalised). Five constraints: three on the pin's position, two on the relative
+// rotation about the directions normal to the axis (multibody.hpp, step 3).
+struct LoopJoint {
+  std::string joint;
+  std::string link;
+  std::string frame;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();
+};
+
 // A prescribed-velocity prismatic joint (the traction carriage along +x).
 struct DriveProfile {
   std::string joint;
@@ -82,12 +97,14 @@ struct MultibodySettings {
   std::vector<JointSpring> springs;
   StopSettings stops;
   std::optional<DriveProfile> drive;
+  std::vector<LoopJoint> loops;
 };
 
-// Reads the sections `simulation`, `joints` (optional), `stops` and `drive` (optional) of
-// `root`, checking presence, units and ranges (time_step (0, 0.01] s, gravity components
+// Reads the sections `simulation`, `joints` (optional), `stops`, `drive` and `loops` (optional)
+// of `root`, checking presence, units and ranges (time_step (0, 0.01] s, gravity components
 // [-100, 100] m/s^2, stiffness and damping >= 0, speed [0, 10] m/s, ramp_time [0, 60] s, a
-// joint listed once). Throws config::ConfigError naming the file and key path. Does not call
+// joint listed once, a loop's link and frame named and distinct, its axis components in
+// [-1, 1] and not all zero). Throws config::ConfigError naming the file and key path. Does not call
 // check_all_used (the file has other sections).
 MultibodySettings load_multibody_settings(const config::ConfigNode& root);
 

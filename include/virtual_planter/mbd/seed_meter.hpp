@@ -13,9 +13,9 @@
 namespace vp::mbd {
 
 struct SeedRelease {
-  double time = 0.0;       // s, when the cell reached the release point
-  std::int64_t seed = 0;   // running number of the seed (0, 1, 2, ...)
-  int cell = 0;            // cell index on the wheel
+  double time = 0.0;      // s, when the cell reached the release point
+  std::int64_t seed = 0;  // running number of the seed (0, 1, 2, ...)
+  int cell = 0;           // cell index on the wheel
 };
 
 class SeedMeter {
@@ -35,7 +35,7 @@ class SeedMeter {
  private:
   int cells_;
   double spacing_;
-  double pitch_;      // rad between cells
+  double pitch_;  // rad between cells
   double angle_ = 0.0;
   double next_ = 0.0;  // rad, angle of the next release
   std::int64_t released_ = 0;

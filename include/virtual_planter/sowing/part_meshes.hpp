@@ -74,9 +74,10 @@ struct PartMesh {
 
 // Every part with a mesh, in URDF link order: traction_frame, front_beam, furrower,
 // meter_housing, metering_wheel, rear_beam, coverer_linkage, left_disc, right_disc,
-// press_wheel_arm, press_wheel, seed_tube. Coordinates are snapped to a 2^-24 m grid and rounded to
-// float (as stored in STL), so mass properties computed from these meshes equal those of the
-// written files, and the STL normals are exact cross products (flag-independent bytes).
+// press_wheel_arm, press_wheel, coverer_link, seed_tube. Coordinates are snapped to a 2^-24 m grid
+// and rounded to float (as stored in STL), so mass properties computed from these meshes equal
+// those of the written files, and the STL normals are exact cross products (flag-independent
+// bytes).
 std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const PlanterLayout& layout);
 
 }  // namespace vp::sowing

@@ -34,9 +34,21 @@
 //  - press_wheel_arm: a fork from its pivot (press_wheel.pivot_x on the rear beam's underside) to
 //    the wheel axle at (-L cos b, 0, -L sin b), b solved so that the wheel's bottom is at
 //    z = -press_wheel.sinkage.
-// The study's revolute pair "press-wheel arm - coverer" closes a kinematic loop, which URDF (a
-// tree) cannot express; it is left out. "Furrower - ground" is the soil contact (DEM), not a
-// joint.
+//  - coverer_link: the study's pair "press-wheel arm - coverer". Pinned straight to the arm, the
+//    coverer linkage, the arm and the beams would form a triangle of three parallel revolutes,
+//    which cannot move; so a link (the coupler of a four-bar: beams, coverer linkage,
+//    coverer_link, press-wheel arm) joins them, as a real unit's drawbar does: its front pin
+//    at the disc hub (joint coverer_link_front, in the tree), its rear pin on the arm at
+//    arm_pin from the arm's pivot towards the axle, P_arm = (arm_pin / arm_length) axle. The
+//    rear pin is the loop joint press_wheel_arm_coverer (URDF, a tree, cannot hold it: the
+//    massless frame coverer_link_pin marks it, and config/planter.yaml's `loops` pins it to
+//    the arm; multibody_settings.hpp). Length L = |P_arm - hub| and pitch atan2(d_z, -d_x),
+//    d = P_arm - hub in the working pose, so the link's x axis runs from its rear pin to its
+//    front pin (frame origin at the hub, rear pin at (-L, 0, 0)). Checked: the pin lies on the
+//    arm, the link clears the discs (between them), the beams and the press wheel, and the
+//    four-bar is at least 15 deg from a toggle (the link's angle to the coverer linkage and to
+//    the arm).
+// "Furrower - ground" is the soil contact (DEM), not a joint.
 #pragma once
 
 #include <Eigen/Core>
@@ -137,6 +149,13 @@ struct PressWheelGeometry {
   int segments = 64;
 };
 
+// The link from the coverer's disc hub to the press-wheel arm (the header comment).
+struct CovererLinkGeometry {
+  double arm_pin = 0.10;  // m, pin on the arm: distance from the arm's pivot towards the axle
+  double width = 0.02;    // m, along y
+  double height = 0.015;  // m
+};
+
 // The seed tube: a straight round tube of inner diameter d and wall t from its inlet (where the
 // meter's seeds enter) down behind the share to its outlet above the furrow floor, fixed to the
 // furrower and given in its frame (share tip at the origin, level in the working pose): axis
@@ -166,6 +185,7 @@ struct PlanterGeometry {
   BoxSize rear_beam{0.30, 0.05, 0.05};
   CovererGeometry coverer;
   PressWheelGeometry press_wheel;
+  CovererLinkGeometry coverer_link;
   SeedTubeGeometry seed_tube;
 };
 
@@ -191,6 +211,11 @@ struct PlanterLayout {
   Eigen::Vector3d press_arm_pivot;
   double press_arm_angle = 0.0;  // b, arm below horizontal
   Eigen::Vector3d press_wheel_center;
+  // Coverer link: front pin (origin) at coverer_hub in coverer_linkage, pitch there; rear pin
+  // at (-length, 0, 0) in coverer_link and at arm_pin in press_wheel_arm.
+  double coverer_link_length = 0.0;
+  double coverer_link_pitch = 0.0;
+  Eigen::Vector3d arm_pin;
   // Meter: housing origin in front_beam, shaft in meter_housing.
   Eigen::Vector3d meter_mount;
   Eigen::Vector3d meter_shaft;
