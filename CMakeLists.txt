@@ -17,7 +17,7 @@ if(VP_NATIVE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
-  rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs message_generation)
+  rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs tf2_ros message_generation)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -34,14 +34,22 @@ add_message_files(FILES
   BodyWrenches.msg
   SeedRelease.msg
   SeedState.msg
-  SeedStates.msg)
+  SeedStates.msg
+  SeedEvent.msg
+  SeedEvents.msg
+  DisplacementStats.msg
+  Displacements.msg
+  SpacingStats.msg
+  Spacing.msg
+  FurrowProfile.msg
+  FurrowProfiles.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES vp_config vp_dem vp_mbd vp_sowing vp_calib vp_coupling vp_ros
+  LIBRARIES vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros
   CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-  std_srvs visualization_msgs message_runtime)
+  std_srvs visualization_msgs tf2_ros message_runtime)
 
 # ---- core layers: no ROS headers below this line until the nodes section ----
 add_library(vp_config
@@ -104,6 +112,15 @@ add_library(vp_sowing
   src/sowing/seed_templates.cpp)
 target_link_libraries(vp_sowing PUBLIC vp_dem vp_mbd)
 
+add_library(vp_metrics
+  src/metrics/furrow_profile.cpp
+  src/metrics/metrics_report.cpp
+  src/metrics/metrics_settings.cpp
+  src/metrics/seed_events.cpp
+  src/metrics/spacing.cpp)
+target_include_directories(vp_metrics PUBLIC include)
+target_link_libraries(vp_metrics PUBLIC vp_config Eigen3::Eigen)
+
 add_library(vp_calib
   src/calib/csv_table.cpp
   src/calib/cylinder_mesh.cpp
@@ -128,7 +145,7 @@ add_library(vp_coupling
   src/coupling/coupled_run.cpp
   src/coupling/dem_side.cpp
   src/coupling/mbd_side.cpp)
-target_link_libraries(vp_coupling PUBLIC vp_sowing)
+target_link_libraries(vp_coupling PUBLIC vp_sowing vp_metrics)
 # What inputs/versions.txt names (coupled_run.hpp): the package version and the source commit
 # when the build was configured.
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short HEAD
@@ -142,6 +159,7 @@ set_source_files_properties(src/coupling/coupled_run.cpp PROPERTIES COMPILE_DEFI
 # ---- ROS layer: conversions and the coupling nodes (thin: parameters in, messages out) ----
 add_library(vp_ros
   src/ros/conversions.cpp
+  src/ros/metrics_conversions.cpp
   src/ros/node_params.cpp
   src/ros/peer_check.cpp)
 target_include_directories(vp_ros PUBLIC ${catkin_INCLUDE_DIRS})
@@ -151,6 +169,8 @@ add_executable(mbd_node src/nodes/mbd_node.cpp)
 target_link_libraries(mbd_node vp_ros)
 add_executable(dem_node src/nodes/dem_node.cpp)
 target_link_libraries(dem_node vp_ros)
+add_executable(metrics_node src/nodes/metrics_node.cpp)
+target_link_libraries(metrics_node vp_ros)
 
 # ---- command-line tools ----
 add_executable(vp_check_config src/tools/vp_check_config.cpp)
@@ -171,7 +191,8 @@ target_link_libraries(vp_virtual_test vp_calib)
 add_executable(vp_dem_bench src/tools/vp_dem_bench.cpp)
 target_link_libraries(vp_dem_bench vp_dem)
 
-install(TARGETS vp_config vp_dem vp_mbd vp_sowing vp_calib vp_coupling vp_ros mbd_node dem_node
+install(TARGETS vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros mbd_node dem_node
+  metrics_node
   vp_couple vp_resolve_case vp_doe vp_virtual_test vp_check_config vp_dem_bench vp_make_bed
   vp_generate_planter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -222,6 +243,10 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_planter_urdf test/sowing/test_planter_urdf.cpp vp_sowing ${urdfdom_LIBRARIES})
   vp_gtest(test_planter_multibody test/sowing/test_planter_multibody.cpp vp_sowing)
   vp_gtest(test_planter_model test/sowing/test_planter_model.cpp vp_sowing)
+  vp_gtest(test_seed_events test/metrics/test_seed_events.cpp vp_metrics)
+  vp_gtest(test_spacing test/metrics/test_spacing.cpp vp_metrics)
+  vp_gtest(test_furrow_profile test/metrics/test_furrow_profile.cpp vp_metrics)
+  vp_gtest(test_metrics_report test/metrics/test_metrics_report.cpp vp_metrics)
   vp_gtest(test_doe_design test/calib/test_doe_design.cpp vp_calib)
   vp_gtest(test_response_surface test/calib/test_response_surface.cpp vp_calib)
   target_compile_options(test_response_surface PRIVATE -Wno-maybe-uninitialized)
@@ -251,5 +276,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/node_failures.test)
   add_rostest(test/ros/launch_conventions.test DEPENDENCIES vp_resolve_case)
   add_rostest(test/ros/sowing.test DEPENDENCIES vp_resolve_case)
-  add_dependencies(tests mbd_node dem_node vp_resolve_case test_coupled_run)
+  add_dependencies(tests mbd_node dem_node metrics_node vp_resolve_case test_coupled_run)
 endif()

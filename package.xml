@@ -30,7 +30,7 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
-  <exec_depend>tf2_ros</exec_depend>
+  <depend>tf2_ros</depend>
   <exec_depend>tf2_tools</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -1,6 +1,7 @@
 <!-- A sowing scenario over ROS: the seeding unit (urdf/planter.urdf: springs, depth stop, drive,
      seed meter and seed tube) through the soil bin of config/scenarios/<scenario>.yaml, mbd_node
-     and dem_node in lock-step, robot_state_publisher and, with gui:=true, rviz.
+     and dem_node in lock-step, metrics_node (the seed events, displacements, spacing and furrow
+     profiles, live on metrics/...), robot_state_publisher and, with gui:=true, rviz.
        vp_launch sowing.launch                                  quick, 1.11 m/s, horse_tooth
        vp_launch sowing.launch scenario:=quick speed:=1.47 shape:=wedge gui:=true output:=DIR
      scenario   a file of config/scenarios/ without .yaml (scenario_file:=PATH for another)
@@ -10,7 +11,9 @@
      output     default output/<scenario>/<speed>_<shape> under the current directory
      duration, cache, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
      Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),
-     seeds.csv (every seed's trajectory), summary.json and inputs/. -->
+     joints.csv, seeds.csv (every seed's trajectory), metrics.json and metrics.csv (every
+     seed's events and displacements, the spacing figures, the furrow profiles), summary.json
+     and inputs/. -->
 <launch>
   <arg name="scenario" default="quick"/>
   <arg name="scenario_file" default="$(find virtual_planter)/config/scenarios/$(arg scenario).yaml"/>
@@ -36,4 +39,10 @@
     <arg name="startup_timeout" value="$(arg startup_timeout)"/>
     <arg name="step_timeout" value="$(arg step_timeout)"/>
   </include>
+  <node name="metrics_node" pkg="virtual_planter" type="metrics_node" output="screen"
+        required="true">
+    <param name="output_dir" value="$(arg output)"/>
+    <param name="startup_timeout" value="$(arg startup_timeout)"/>
+    <param name="step_timeout" value="$(arg step_timeout)"/>
+  </node>
 </launch>

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Writes config/rviz/<name>.rviz for every coupled case in config/cases/ and every sowing scenario
 in config/scenarios/ (and planter.rviz for the planter) from config/rviz/template.rviz.in: the machine (robot_description, /tf), the soil
-(dem/soil_cloud), each contact body's wrench (dem/wrench/<link>, geometry_msgs/WrenchStamped) and
-an orbit camera framing the bin: focal point at the bin's centre, distance 1.6 x its larger
+(dem/soil_cloud), each contact body's wrench (dem/wrench/<link>, geometry_msgs/WrenchStamped), for
+a scenario metrics_node's markers (metrics/markers: seeds by shape, paths, t1-t4, labels, furrow
+contours), and an orbit camera framing the bin: focal point at the bin's centre, distance 1.6 x its larger
 horizontal size (at least 0.6 m); for a scenario (a long bin) the camera follows the machine
 instead (target frame furrower, focal point 0.4 m behind the share tip, distance 2 m). Run after adding a case or changing a bin:
     /usr/bin/python3 scripts/make_rviz_configs.py          (--check: exit 1 if any is stale)"""
@@ -30,6 +31,13 @@ WRENCH = """  - Class: rviz/WrenchStamped
     Queue Size: 2
 """
 
+METRICS = """  - Class: rviz/MarkerArray
+    Name: Seed metrics
+    Enabled: true
+    Marker Topic: /metrics/markers
+    Queue Size: 2
+"""
+
 
 def length_m(text):
     """A length of a case file in m ("0.45 m", "450 mm" or a bare number)."""
@@ -42,6 +50,7 @@ def length_m(text):
 def config_text(template, name, length, width, links, follow):
     text = template.replace("@NAME@", name)
     text = text.replace("@WRENCHES@", "".join(WRENCH.format(link=l) for l in links))
+    text = text.replace("@METRICS@", METRICS if follow else "")
     if follow:  # a long bin: the camera rides with the machine
         target, focal_x, distance = "furrower", -0.4, 2.0
     else:

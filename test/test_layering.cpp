@@ -21,7 +21,7 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"metrics", {"config", "metrics"}},
     {"calib", {"config", "dem", "calib"}},
     {"sowing", {"config", "dem", "mbd", "sowing"}},
-    {"coupling", {"config", "dem", "mbd", "sowing", "coupling"}},
+    {"coupling", {"config", "dem", "mbd", "sowing", "metrics", "coupling"}},
 };
 
 std::vector<std::string> includes_of(const fs::path& file) {

@@ -63,3 +63,5 @@ dem:
   sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
           check_interval: 20}
   stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}
+metrics:  # seed events and furrow profiles (metrics/metrics_settings.hpp; defaults but these)
+  furrow: {stations: [1.0 m, 2.0 m, 3.0 m]}

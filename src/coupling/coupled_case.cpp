@@ -69,6 +69,7 @@ MbdCase load_mbd(const ConfigNode& n) {
         m.get_quantity_list("release_point", Dimension::kLength, Range::closed(-10, 10), 3);
     meter.release_point = Eigen::Vector3d(point[0], point[1], point[2]);
     if (m.has("joint")) meter.joint = m.get_string("joint");
+    if (m.has("seeds")) meter.max_seeds = m.get_int("seeds", 0, 1000000);
     if (!c.settings.drive)
       throw n.error("seed_meter", "needs a drive (the meter turns with the ground speed)");
     c.seed_meter = meter;
@@ -157,6 +158,7 @@ CoupledCase load_case(const ConfigNode& root, const std::string& package_root,
   c.duration = root.get_quantity("duration", Dimension::kTime, Range::left_open(0.0, 1000.0));
   c.mbd = load_mbd(root.child("mbd"));
   c.dem = load_dem(root.child("dem"), package_root, base_dir);
+  if (root.has("metrics")) c.metrics = metrics::load_metrics_settings(root.child("metrics"));
   c.dem.requested_time_step = c.dem.time_step;
   try {
     c.dem.steps_per_mbd_step =

@@ -51,9 +51,10 @@ void MbdSide::advance_meter() {
   const Eigen::Vector3d arm = ls.orientation * meter_case_->release_point;
   const Eigen::Vector3d v = ls.linear_velocity + ls.angular_velocity.cross(arm);
   for (const mbd::SeedRelease& r : meter_->advance(t, h, v0, drive.velocity(t + h)))
-    pending_.push_back(
-        {r.time, r.seed, meter_case_->shapes[std::size_t(r.seed) % meter_case_->shapes.size()],
-         ls.position + arm + v * (r.time - t), ls.orientation, v, ls.angular_velocity});
+    if (meter_case_->max_seeds < 0 || r.seed < meter_case_->max_seeds)
+      pending_.push_back(
+          {r.time, r.seed, meter_case_->shapes[std::size_t(r.seed) % meter_case_->shapes.size()],
+           ls.position + arm + v * (r.time - t), ls.orientation, v, ls.angular_velocity});
 }
 
 StepStates MbdSide::states() const {

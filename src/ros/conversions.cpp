@@ -32,14 +32,6 @@ geometry_msgs::Twist twist_msg(const Eigen::Vector3d& v, const Eigen::Vector3d& 
   return m;
 }
 
-geometry_msgs::Vector3 vector_msg(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 m;
-  m.x = v.x();
-  m.y = v.y();
-  m.z = v.z();
-  return m;
-}
-
 Eigen::Vector3d vec(const geometry_msgs::Vector3& m) {
   return {m.x, m.y, m.z};
 }
@@ -48,13 +40,6 @@ Eigen::Vector3d vec(const geometry_msgs::Point& m) {
 }
 Eigen::Quaterniond quat(const geometry_msgs::Quaternion& m) {
   return Eigen::Quaterniond(m.w, m.x, m.y, m.z);
-}
-
-std_msgs::Header header(double time) {
-  std_msgs::Header h;
-  h.stamp = ros::Time(time);
-  h.frame_id = "world";
-  return h;
 }
 
 void emit(YAML::Emitter& out, const XmlRpc::XmlRpcValue& v) {
@@ -92,9 +77,32 @@ void emit(YAML::Emitter& out, const XmlRpc::XmlRpcValue& v) {
 
 }  // namespace
 
+geometry_msgs::Vector3 vector_msg(const Eigen::Vector3d& v) {
+  geometry_msgs::Vector3 m;
+  m.x = v.x();
+  m.y = v.y();
+  m.z = v.z();
+  return m;
+}
+
+geometry_msgs::Point point_msg(const Eigen::Vector3d& v) {
+  geometry_msgs::Point m;
+  m.x = v.x();
+  m.y = v.y();
+  m.z = v.z();
+  return m;
+}
+
+std_msgs::Header world_header(double time) {
+  std_msgs::Header h;
+  h.stamp = ros::Time(time);
+  h.frame_id = "world";
+  return h;
+}
+
 virtual_planter::BodyStates to_msg(const coupling::StepStates& s) {
   virtual_planter::BodyStates m;
-  m.header = header(s.time);
+  m.header = world_header(s.time);
   m.step = std::uint64_t(s.step);
   m.time = s.time;
   m.duration = s.duration;
@@ -133,7 +141,7 @@ coupling::StepStates from_msg(const virtual_planter::BodyStates& m) {
 
 virtual_planter::BodyWrenches to_msg(const coupling::StepWrenches& w) {
   virtual_planter::BodyWrenches m;
-  m.header = header(w.end_time);
+  m.header = world_header(w.end_time);
   m.step = std::uint64_t(w.step);
   for (const auto& b : w.bodies) {
     virtual_planter::BodyWrench bm;
@@ -156,7 +164,7 @@ coupling::StepWrenches from_msg(const virtual_planter::BodyWrenches& m) {
 virtual_planter::SeedStates seeds_msg(const std::vector<coupling::SeedSnapshot>& seeds,
                                       double time) {
   virtual_planter::SeedStates m;
-  m.header = header(time);
+  m.header = world_header(time);
   for (const auto& s : seeds) {
     virtual_planter::SeedState sm;
     sm.id = s.id;
@@ -171,7 +179,7 @@ virtual_planter::SeedStates seeds_msg(const std::vector<coupling::SeedSnapshot>&
 geometry_msgs::WrenchStamped wrench_msg(const coupling::BodyWrenchData& w,
                                         const Eigen::Quaterniond& link_to_world, double time) {
   geometry_msgs::WrenchStamped m;
-  m.header = header(time);
+  m.header = world_header(time);
   m.header.frame_id = w.name;
   const Eigen::Matrix3d to_link = link_to_world.toRotationMatrix().transpose();
   m.wrench.force = vector_msg(to_link * w.force);
@@ -206,7 +214,7 @@ diagnostic_msgs::DiagnosticArray status_msg(
   add("eta", num(p.eta));
   for (const auto& [k, v] : extra) add(k, v);
   diagnostic_msgs::DiagnosticArray a;
-  a.header = header(time);
+  a.header = world_header(time);
   a.status.push_back(st);
   return a;
 }
@@ -214,7 +222,7 @@ diagnostic_msgs::DiagnosticArray status_msg(
 visualization_msgs::MarkerArray seed_markers(const std::vector<coupling::SeedSnapshot>& seeds,
                                              double time) {
   visualization_msgs::Marker m;
-  m.header = header(time);
+  m.header = world_header(time);
   m.ns = "seeds";
   m.id = 0;
   m.type = visualization_msgs::Marker::SPHERE_LIST;
@@ -225,13 +233,7 @@ visualization_msgs::MarkerArray seed_markers(const std::vector<coupling::SeedSna
   m.color.g = 0.8f;
   m.color.b = 0.2f;
   m.color.a = 1.0f;
-  for (const coupling::SeedSnapshot& s : seeds) {
-    geometry_msgs::Point p;
-    p.x = s.position.x();
-    p.y = s.position.y();
-    p.z = s.position.z();
-    m.points.push_back(p);
-  }
+  for (const coupling::SeedSnapshot& s : seeds) m.points.push_back(point_msg(s.position));
   visualization_msgs::MarkerArray a;
   a.markers.push_back(m);
   return a;
@@ -239,7 +241,7 @@ visualization_msgs::MarkerArray seed_markers(const std::vector<coupling::SeedSna
 
 sensor_msgs::PointCloud2 cloud_msg(const std::vector<Eigen::Vector3f>& points, double time) {
   sensor_msgs::PointCloud2 m;
-  m.header = header(time);
+  m.header = world_header(time);
   sensor_msgs::PointCloud2Modifier mod(m);
   mod.setPointCloud2FieldsByString(1, "xyz");
   mod.resize(points.size());

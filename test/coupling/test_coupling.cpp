@@ -359,6 +359,27 @@ TEST(MbdSideMeter, MixReleasesTheSeedsFilesShapesInTurn) {
   for (std::size_t k = 0; k < released.size(); ++k) EXPECT_EQ(released[k], shapes[k % 4]) << k;
 }
 
+// seed_meter.seeds: the meter keeps turning, but only the first N seeds are released.
+TEST(MbdSideMeter, ReleasesOnlyTheFirstNSeeds) {
+  const std::string yaml =
+      replaced(towed_wheel_with_meter("0.01 m", "spherical"), "release_point: [0, 0, -0.05]}",
+               "release_point: [0, 0, -0.05], seeds: 3}");
+  const CoupledCase c = case_from(yaml);
+  EXPECT_EQ(c.mbd.seed_meter->max_seeds, 3);
+  vp::coupling::MbdSide mbd(c, read_text(c.urdf_file), "wheel.urdf", kRoot);
+  std::vector<std::int64_t> released;
+  while (mbd.multibody().time() < 0.5) {  // 0.1 m of travel: 10 cells pass the release point
+    const vp::coupling::StepStates s = mbd.states();
+    for (const auto& r : s.releases) released.push_back(r.seed);
+    mbd.apply({s.step, s.time + s.duration, {{"wheel", {0, 0, 0}, {0, 0, 0}}}});
+  }
+  EXPECT_EQ(released, (std::vector<std::int64_t>{0, 1, 2}));
+  EXPECT_NE(error_of([&] {
+              case_from(replaced(yaml, "seeds: 3}", "seeds: -1}"));
+            }).find("mbd.seed_meter.seeds"),
+            std::string::npos);
+}
+
 // initial_joints take units of the joint's kind (as the case header documents): lengths and
 // speeds for prismatic joints, angles and angular speeds for revolute ones; bare numbers are SI.
 TEST(MbdSideInitialJoints, TakeUnitsOfTheJointKind) {

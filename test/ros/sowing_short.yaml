@@ -1,8 +1,9 @@
-# The CI-sized sowing scenario of test/ros/sowing.test: config/scenarios/quick.yaml on a 1.6 m
-# bin, 80 mm deep, for 1.25 s: the first two seeds go through the tube into the furrow, the
-# discs cover the first and the press wheel rolls onto the soil. Format: coupled_case.hpp.
+# The CI-sized sowing scenario of test/ros/sowing.test: config/scenarios/quick.yaml on a 2.2 m
+# bin, 80 mm deep, for 1.9 s, the meter releasing two seeds only: both go through the tube into
+# the furrow, the discs cover them and the press wheel rolls over them, so metrics_node sees
+# all four events of each. Format: coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
-duration: 1.25 s
+duration: 1.9 s
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:
@@ -21,14 +22,14 @@ mbd:
   initial_joints:
     - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
   seed_meter: {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: seed_tube,
-               release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
+               release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft, seeds: 2}
 dem:
   materials: package://virtual_planter/config/materials.yaml
   time_step: 3.75e-5 s
   threads: 2
   skin: 1.5 mm
   domain_margin: 0.3 m
-  bed: {length: 1.6 m, width: 0.3 m, depth: 0.08 m, radius: 6 mm, radius_spread: 0.1,
+  bed: {length: 2.2 m, width: 0.3 m, depth: 0.08 m, radius: 6 mm, radius_spread: 0.1,
         material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.2 m}
   bodies: [{link: furrower, material: steel}, {link: left_disc, material: steel},
            {link: right_disc, material: steel}, {link: press_wheel, material: steel},
@@ -48,3 +49,5 @@ dem:
   sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
           check_interval: 20}
   stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}
+metrics:  # seed events and furrow profiles (metrics/metrics_settings.hpp; defaults but these)
+  furrow: {stations: [1.0 m]}

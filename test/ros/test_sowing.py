@@ -8,7 +8,12 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
   - the first seeds the meter released left the tube (released at its inlet, up high) and came
     to rest in the furrow, below the original surface, within the share's width of the row;
   - the share's draught is positive, finite and steady after the entry (mean and spread
-    printed; each third of the run within 40 % of the mean)."""
+    printed; each third of the run within 40 % of the mean);
+  - the loop joint press-wheel arm - coverer stays closed (pin gap under 0.1 mm, joints.csv);
+  - metrics_node: every released seed gets its t1 and t4 events (metrics/seed_events and
+    metrics.json), and the spacing on metrics/spacing equals the one computed here from the
+    seeds' final positions in seeds.csv; metrics.json, metrics.csv and the furrow profile at
+    the case's station are written."""
 import csv
 import json
 import math
@@ -23,7 +28,7 @@ import rospkg
 import rospy
 import rostest
 import tf2_ros
-from virtual_planter.msg import BodyWrenches, SeedStates
+from virtual_planter.msg import BodyWrenches, FurrowProfiles, SeedEvents, SeedStates, Spacing
 from vp_launch_support import last_line, vp_launch_program
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -51,9 +56,14 @@ class Sowing(unittest.TestCase):
         cls.dir = tempfile.mkdtemp(prefix="vp_sowing_")
         cls.out = os.path.join(cls.dir, "out")
         cls.seed_msgs, cls.wrench_msgs, cls.marker_msgs = [], [], []
+        cls.events, cls.spacing, cls.furrow, cls.metrics_markers = [], [], [], []
         subs = [rospy.Subscriber("/dem/seed_states", SeedStates, cls.seed_msgs.append),
                 rospy.Subscriber("/dem/seed_markers", MarkerArray, cls.marker_msgs.append),
-                rospy.Subscriber("/coupling/body_wrenches", BodyWrenches, cls.wrench_msgs.append)]
+                rospy.Subscriber("/coupling/body_wrenches", BodyWrenches, cls.wrench_msgs.append),
+                rospy.Subscriber("/metrics/seed_events", SeedEvents, cls.events.append),
+                rospy.Subscriber("/metrics/spacing", Spacing, cls.spacing.append),
+                rospy.Subscriber("/metrics/furrow", FurrowProfiles, cls.furrow.append),
+                rospy.Subscriber("/metrics/markers", MarkerArray, cls.metrics_markers.append)]
         buffer = tf2_ros.Buffer()
         listener = tf2_ros.TransformListener(buffer)  # noqa: F841 (fills the buffer)
         result = {}
@@ -78,6 +88,7 @@ class Sowing(unittest.TestCase):
                     pass
             time.sleep(0.2)
         thread.join()
+        time.sleep(1.0)  # the last latched metrics messages
         for s in subs:
             s.unregister()
         cls.rc, cls.text = result["rc"], result["text"]
@@ -167,6 +178,62 @@ class Sowing(unittest.TestCase):
             print("seed %s at x %.3f behind the discs at %.4f s: z %.4f m, soil surface %.4f m"
                   % (r["seed"], x, t, z, h))
             self.assertLess(z, h)
+
+    def test_loop_joint_stays_closed(self):
+        gaps = [float(r["press_wheel_arm_coverer.gap"])
+                for r in rows(os.path.join(self.out, "joints.csv"))]
+        print("loop joint press_wheel_arm_coverer: largest pin gap %.3e m" % max(gaps))
+        self.assertLess(max(gaps), 1e-4)
+
+    def test_metrics_follow_every_seed_to_t4(self):
+        with open(os.path.join(self.out, "summary.json")) as f:
+            released = json.load(f)["seeds_released"]
+        self.assertEqual(released, 2)  # mbd.seed_meter.seeds
+        with open(os.path.join(self.out, "metrics.json")) as f:
+            m = json.load(f)
+        self.assertTrue(self.events, "no message on /metrics/seed_events")
+        last = self.events[-1]
+        self.assertEqual(len(last.seeds), released)
+        for e in last.seeds:
+            print("seed %d: events %s at %s s, cover %.1f %.1f %.1f mm, compaction %.1f %.1f "
+                  "%.1f mm %s" % (e.id, list(e.reached), ["%.2f" % t for t in e.time],
+                                  1e3 * e.cover.x, 1e3 * e.cover.y, 1e3 * e.cover.z,
+                                  1e3 * e.compaction.x, 1e3 * e.compaction.y, 1e3 * e.compaction.z,
+                                  e.incomplete))
+            self.assertTrue(e.reached[0] and e.reached[3], "seed %d: %s" % (e.id, e.incomplete))
+            self.assertLess(e.time[0], e.time[3])
+        self.assertEqual([s["id"] for s in m["seeds"]], [e.id for e in last.seeds])
+        for s in m["seeds"]:
+            self.assertIsNotNone(s["t1"])
+            self.assertIsNotNone(s["t4"])
+        self.assertTrue(os.path.isfile(os.path.join(self.out, "metrics.csv")))
+        self.assertEqual(len(rows(os.path.join(self.out, "metrics.csv"))), released)
+
+    def test_spacing_message_equals_the_trajectory_files(self):
+        final = {}
+        for r in rows(os.path.join(self.out, "seeds.csv")):
+            final[int(r["seed"])] = float(r["x"])  # the last row of each seed
+        sown = sorted(final[e.id] for e in self.events[-1].seeds if e.sown)
+        self.assertEqual(len(sown), 2)
+        spacing = self.spacing[-1].final_positions
+        print("spacing: %s" % spacing)
+        self.assertEqual(spacing.seeds, 2)
+        self.assertEqual(spacing.spacings, 1)
+        self.assertAlmostEqual(spacing.mean, sown[1] - sown[0], places=9)
+        self.assertAlmostEqual(spacing.values[0], sown[1] - sown[0], places=9)
+        self.assertAlmostEqual(spacing.target, 0.24)
+        expected_miss = 100.0 if sown[1] - sown[0] > 1.5 * 0.24 else 0.0
+        expected_multiple = 100.0 if sown[1] - sown[0] <= 0.5 * 0.24 else 0.0
+        self.assertAlmostEqual(spacing.misses, expected_miss)
+        self.assertAlmostEqual(spacing.multiples, expected_multiple)
+        self.assertAlmostEqual(spacing.quality_of_feed, 100.0 - expected_miss - expected_multiple)
+        self.assertTrue(self.furrow and len(self.furrow[-1].profiles) == 1, "no furrow profile")
+        f = self.furrow[-1].profiles[0]
+        print("furrow at x = %.2f m: depth %.1f mm, top width %.1f mm, walls %.1f / %.1f deg %s"
+              % (f.station, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope, f.right_slope, f.note))
+        self.assertGreater(f.depth, 0.5 * SOWING_DEPTH)
+        self.assertTrue(self.metrics_markers, "no message on /metrics/markers")
+
 
 if __name__ == "__main__":
     rostest.rosrun("virtual_planter", "sowing", Sowing)

@@ -15,7 +15,9 @@
 //       {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: carriage,   # or shape:
 //                                           # mix: the seeds file's shapes in turn
 //        release_point: [0, 0, -0.05],       # m, in the release link's frame
-//        joint: metering_wheel_shaft}        # optional: turned at the meter's wheel speed
+//        joint: metering_wheel_shaft,        # optional: turned at the meter's wheel speed
+//        seeds: 2}                           # optional: release only the first N seeds (a
+//                                            # short test run that follows each to the end)
 //   dem:
 //     materials: package://virtual_planter/test/ros/materials_beads.yaml
 //     time_step: 5e-5 s                     # (0, 1e-3] s, requested; see "Time steps"
@@ -44,6 +46,8 @@
 //                                           # bodies sleeps (dem/sleep_settings.hpp)
 //     stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}   # optional, needs sleep: only the
 //                                           # soil near the machine is in the DEM (dem_side.hpp)
+//   metrics: {events: {...}, parts: {...}, furrow: {...}}   # optional: seed events and furrow
+//                                           # profile settings (metrics/metrics_settings.hpp)
 //
 // Paths: "package://virtual_planter/<p>" is <package_root>/<p>, absolute paths stay, other
 // paths are relative to base_dir (the case file's folder; the package root for parameters).
@@ -70,6 +74,7 @@
 #include "virtual_planter/dem/material_config.hpp"
 #include "virtual_planter/dem/soil_bed.hpp"
 #include "virtual_planter/mbd/multibody_settings.hpp"
+#include "virtual_planter/metrics/metrics_settings.hpp"
 
 namespace vp::coupling {
 
@@ -90,6 +95,7 @@ struct MeterCase {
   std::string release_link;
   Eigen::Vector3d release_point = Eigen::Vector3d::Zero();  // m, link frame
   std::string joint;                                        // "" : no joint turned
+  std::int64_t max_seeds = -1;  // releases after the first max_seeds are dropped; -1: no limit
 };
 
 struct MbdCase {
@@ -144,6 +150,7 @@ struct CoupledCase {
   double duration = 0.0;  // s
   MbdCase mbd;
   DemCase dem;
+  metrics::MetricsSettings metrics;  // defaults when the case has no `metrics` section
 };
 
 // The whole case from a parsed file or parameter tree (check_all_used included).

@@ -11,6 +11,7 @@
 // t_r leaves from the release point p = x + R c of the release link (pose x, R and twist v, w
 // at t_k; c the point in the link frame) moved on to t_r, p + (v + w x R c)(t_r - t_k), with
 // the velocity v + w x R c and the link's orientation. They travel with the states of step k.
+// With mbd.seed_meter.seeds = N only seeds 0 .. N-1 are released (the meter turns on).
 #pragma once
 
 #include <optional>

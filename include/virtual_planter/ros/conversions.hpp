@@ -23,6 +23,11 @@
 
 namespace vp::ros_io {
 
+// Stamp `time` (sim time, s), frame "world".
+std_msgs::Header world_header(double time);
+geometry_msgs::Vector3 vector_msg(const Eigen::Vector3d& v);
+geometry_msgs::Point point_msg(const Eigen::Vector3d& v);
+
 virtual_planter::BodyStates to_msg(const coupling::StepStates& s);
 coupling::StepStates from_msg(const virtual_planter::BodyStates& m);
 virtual_planter::BodyWrenches to_msg(const coupling::StepWrenches& w);
