@@ -114,6 +114,7 @@ target_link_libraries(vp_sowing PUBLIC vp_dem vp_mbd)
 
 add_library(vp_metrics
   src/metrics/furrow_profile.cpp
+  src/metrics/metrics_recorder.cpp
   src/metrics/metrics_report.cpp
   src/metrics/metrics_settings.cpp
   src/metrics/seed_events.cpp
@@ -247,6 +248,7 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_spacing test/metrics/test_spacing.cpp vp_metrics)
   vp_gtest(test_furrow_profile test/metrics/test_furrow_profile.cpp vp_metrics)
   vp_gtest(test_metrics_report test/metrics/test_metrics_report.cpp vp_metrics)
+  vp_gtest(test_metrics_recorder test/metrics/test_metrics_recorder.cpp vp_metrics)
   vp_gtest(test_doe_design test/calib/test_doe_design.cpp vp_calib)
   vp_gtest(test_response_surface test/calib/test_response_surface.cpp vp_calib)
   target_compile_options(test_response_surface PRIVATE -Wno-maybe-uninitialized)

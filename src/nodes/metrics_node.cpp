@@ -18,13 +18,13 @@
 #include <virtual_planter/SeedStates.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
 
 #include "virtual_planter/coupling/coupled_run.hpp"
-#include "virtual_planter/metrics/metrics_report.hpp"
-#include "virtual_planter/metrics/seed_events.hpp"
+#include "virtual_planter/metrics/metrics_recorder.hpp"
 #include "virtual_planter/ros/inbox.hpp"
 #include "virtual_planter/ros/metrics_conversions.hpp"
 #include "virtual_planter/ros/node_params.hpp"
@@ -91,11 +91,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   auto furrow_pub = nh.advertise<virtual_planter::FurrowProfiles>("metrics/furrow", 1, true);
   auto markers_pub = nh.advertise<visualization_msgs::MarkerArray>("metrics/markers", 1, true);
 
-  vp::metrics::SeedEventTracker tracker(ms.events);
+  vp::metrics::MetricsRecorder recorder(ms, speed, target, c.dem.bed.size.mean_radius,
+                                        c.dem.bed.width, c.dem.cloud_stride);
   std::map<std::int64_t, std::vector<Eigen::Vector3d>> paths;
-  std::vector<vp::metrics::FurrowProfile> furrow;
-  std::vector<bool> station_done(ms.furrow.stations.size(), false);
-  auto report = [&]() { return vp::metrics::make_report(tracker.seeds(), speed, target, furrow); };
   auto publish = [&](const vp::metrics::MetricsReport& r, double t) {
     events_pub.publish(vp::ros_io::seed_events_msg(r, t));
     displacements_pub.publish(vp::ros_io::displacements_msg(r, t));
@@ -107,27 +105,14 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   auto take_profiles = [&]() {
     if (!cloud) return;
     const auto share = frame_x(tf, ms.furrower, cloud->header.stamp, false);
-    if (!share) return;
-    std::vector<Eigen::Vector3f> points;
-    for (std::size_t i = 0; i < station_done.size(); ++i) {
-      const double station = ms.furrow.stations[i];
-      if (station_done[i] || *share - station < ms.furrow.after_share) continue;
-      if (points.empty()) points = cloud_points(*cloud);
-      const double half = 0.5 * c.dem.bed.width;
-      vp::metrics::FurrowProfile f = vp::metrics::furrow_profile(
-          vp::metrics::surface_section(points, c.dem.bed.size.mean_radius, station,
-                                       ms.furrow.window, ms.furrow.cell, -half, half),
-          0.0, ms.furrow.search_half_width);
-      f.station = station;
-      f.time = cloud->header.stamp.toSec();
-      furrow.push_back(f);
-      station_done[i] = true;
-      ROS_INFO(
-          "metrics_node: furrow at x = %.3f m (t = %.3f s): depth %.1f mm, top width %.1f mm, "
-          "walls %.1f / %.1f deg%s%s",
-          station, f.time, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope, f.right_slope,
-          f.valid ? "" : "; ", f.note.c_str());
-    }
+    if (share && recorder.wants_cloud(*share))
+      for (const auto& f :
+           recorder.add_cloud(cloud->header.stamp.toSec(), *share, cloud_points(*cloud)))
+        ROS_INFO(
+            "metrics_node: furrow at x = %.3f m (t = %.3f s): depth %.1f mm, top width "
+            "%.1f mm, walls %.1f / %.1f deg%s%s",
+            f.station, f.time, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope, f.right_slope,
+            f.valid ? "" : "; ", f.note.c_str());
     cloud.reset();
   };
 
@@ -174,18 +159,18 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       if (path.empty() || (path.back() - pos).norm() > 0.005) path.push_back(pos);
     }
     try {
-      tracker.add(t, parts, samples);
+      recorder.add_seeds(t, parts, samples);
     } catch (const std::invalid_argument& e) {
       ROS_WARN("metrics_node: %s: sample skipped", e.what());
     }
     ros::spinOnce();  // the soil cloud
     take_profiles();
     if (last) break;
-    publish(report(), t);
+    publish(recorder.report(), t);
   }
-  tracker.finish();
-  const vp::metrics::MetricsReport r = report();
-  publish(r, tracker.last_time());
+  recorder.finish();
+  const vp::metrics::MetricsReport r = recorder.report();
+  publish(r, recorder.last_time());
   std::filesystem::create_directories(p.output_dir);
   vp::metrics::write_metrics_json(p.output_dir + "/metrics.json", r);
   vp::metrics::write_metrics_csv(p.output_dir + "/metrics.csv", r);
@@ -202,6 +187,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Line-buffered even into roslaunch's pipe: its few lines (the furrow profiles) show as they
+  // come, not at exit.
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   ros::init(argc, argv, "metrics_node");
   ros::NodeHandle nh, pnh("~");
   try {

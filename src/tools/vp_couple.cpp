@@ -3,7 +3,9 @@
 // run over topics: the DEM time step at start (coupled_case.hpp), progress on the console, the
 // lost particles of the bed making and of the run at the end (lost_particles.hpp),
 // DIR/coupling.csv (every body's state and wrench per step), DIR/joints.csv (every joint's
-// and loop joint's state per step), DIR/seeds.csv (with dem.seeds: every
+// and loop joint's state per step), with a seed meter DIR/metrics.json and metrics.csv (the
+// seed metrics as metrics_node makes them, metrics/metrics_recorder.hpp, the parts' x from the
+// multibody instead of tf), DIR/seeds.csv (with dem.seeds: every
 // seed's trajectory at dem.output.seed_state_rate, coupled_run.hpp), DIR/summary.json and
 // DIR/inputs/. --plain runs the case without its cost control (dem.sleep and dem.stream: the whole
 // bed, every particle awake), --bed-seed the bed of another random seed (dem.bed.seed), both for
@@ -17,6 +19,7 @@
 #include "virtual_planter/config/text_file.hpp"
 #include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/dem/lost_particles.hpp"
+#include "virtual_planter/metrics/metrics_recorder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -73,13 +76,34 @@ int main(int argc, char** argv) {
     vp::coupling::JointRecord joints((fs::path(output) / "joints.csv").string());
     std::optional<vp::coupling::SeedRecord> seeds;
     if (!c.dem.seeds_file.empty()) seeds.emplace((fs::path(output) / "seeds.csv").string());
+    // The seed metrics as metrics_node computes them, the parts' x from the multibody.
+    std::optional<vp::metrics::MetricsRecorder> metrics;
+    if (seeds && c.mbd.seed_meter)
+      metrics.emplace(c.metrics, c.mbd.settings.drive->speed, c.mbd.seed_meter->spacing,
+                      c.dem.bed.size.mean_radius, c.dem.bed.width, c.dem.cloud_stride);
+    auto x_of = [&](const std::string& link) {
+      return mbd.multibody().link_state(mbd.multibody().link_index(link)).position.x();
+    };
     const double t_start = elapsed();
     double last = t_start;
     vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto& w) {
       record.write(s, w);
       joints.write(s.step, mbd.multibody());
-      if (seeds && vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate))
-        seeds->write(w.end_time, dem.seeds());
+      if (seeds && vp::coupling::due_at(s.time, w.end_time, c.dem.seed_state_rate)) {
+        const auto now = dem.seeds();
+        seeds->write(w.end_time, now);
+        if (metrics) {
+          vp::metrics::PartsX parts{0.0, x_of(c.metrics.press_wheel)};
+          for (const auto& d : c.metrics.discs) parts.discs += x_of(d) / c.metrics.discs.size();
+          std::vector<vp::metrics::SeedSample> samples;
+          for (const auto& seed : now) samples.push_back({seed.id, seed.shape, seed.position});
+          metrics->add_seeds(w.end_time, parts, samples);
+        }
+      }
+      if (metrics && vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate) &&
+          metrics->wants_cloud(x_of(c.metrics.furrower)))
+        metrics->add_cloud(w.end_time, x_of(c.metrics.furrower),
+                           dem.soil_cloud(c.dem.cloud_stride));
       if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
         vp::coupling::write_surface(output, dem, c.dem.surface_cell);
       const double now = elapsed();
@@ -94,12 +118,20 @@ int main(int argc, char** argv) {
       vp::coupling::write_surface(output, dem, c.dem.surface_cell);
     vp::coupling::write_summary((fs::path(output) / "summary.json").string(),
                                 vp::coupling::run_summary(dem, elapsed() - t_start));
+    if (metrics) {
+      metrics->finish();
+      const vp::metrics::MetricsReport r = metrics->report();
+      vp::metrics::write_metrics_json((fs::path(output) / "metrics.json").string(), r);
+      vp::metrics::write_metrics_csv((fs::path(output) / "metrics.csv").string(), r);
+      std::cout << vp::metrics::headline(r) << "\n";
+    }
     std::cout << "coupled run: " << mbd.step_count() << " steps, "
               << dem.simulation().particles().size() << " spheres, coupling loop "
               << elapsed() - t_start << " s, " << dem.simulation().neighbor_builds()
               << " neighbour builds, " << dem.simulation().wall_builds()
               << " wall-list builds; wrote " << output << "/coupling.csv, joints.csv"
-              << (seeds ? ", seeds.csv" : "") << ", summary.json and inputs/\n"
+              << (seeds ? ", seeds.csv" : "") << (metrics ? ", metrics.json, metrics.csv" : "")
+              << ", summary.json and inputs/\n"
               << vp::dem::lost_particles_line("bed making", dem.bed_lost_particles()) << "\n"
               << vp::dem::lost_particles_line("coupled run", dem.simulation().lost_particles())
               << "\n";

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: killing either coupling node mid-run makes the other exit non-zero, with a message
 naming the topic whose publisher is gone, within its timeout; bad parameters stop a node at
-start with a message naming the parameter (test/ros/node_failures.test loads the plate case,
+start with a message naming the parameter, metrics_node too when the case has no seed meter
+(test/ros/node_failures.test loads the plate case,
 lengthened so that the kill falls mid-run)."""
 import os
 import signal
@@ -85,6 +86,11 @@ class NodeFailures(unittest.TestCase):
         self.assertEqual(rc, 1, text)
         self.assertIn("/dem_node_bad/step_timeout = -1", text)
         self.assertIn("must be in (0, 1e6]", text)
+
+    def test_metrics_node_without_a_seed_meter_stops(self):
+        rc, text = self.failed_start("metrics_node")  # the plate case has no seeds
+        self.assertEqual(rc, 1, text)
+        self.assertIn("/coupling/mbd/seed_meter: the case has no seed meter", text)
 
     def test_killing_dem_node_stops_mbd_node(self):
         self.check("dem_node", "/coupling/body_wrenches")
