@@ -75,23 +75,32 @@ FurrowProfile furrow_profile(const std::vector<SurfacePoint>& section, double su
   double slope[2] = {kNaN, kNaN};
   for (int side = 0; side < 2; ++side) {
     const int step = side == 0 ? 1 : -1;  // 0: towards +y (left), 1: towards -y (right)
-    std::vector<SurfacePoint> wall;
-    // The last point below the band and the first above it: the wall of a section too coarse
-    // to put two points inside the band (a near-vertical wall).
-    const SurfacePoint* below = &section[b];
-    const SurfacePoint* above = nullptr;
-    for (int i = b + step; i >= 0 && i < static_cast<int>(section.size()); i += step) {
-      const SurfacePoint& p = section[i];
-      if (p.z >= lo && p.z <= hi) wall.push_back(p);
-      if (p.z < lo) below = &p;
-      if (p.z > hi && !above) above = &p;
-      if (p.z >= surface_z) {
-        const SurfacePoint& q = section[i - step];
-        edge[side] = q.y + (p.y - q.y) * (surface_z - q.z) / (p.z - q.z);
+    int c = -1;                           // the first point at or above the surface
+    for (int i = b + step; i >= 0 && i < static_cast<int>(section.size()); i += step)
+      if (section[i].z >= surface_z) {
+        c = i;
         break;
       }
+    std::vector<SurfacePoint> wall;
+    if (c >= 0) {
+      const SurfacePoint &p = section[c], &q = section[c - step];
+      edge[side] = q.y + (p.y - q.y) * (surface_z - q.z) / (p.z - q.z);
+      // The wall: the run of points that climbs without a break from inside the furrow to the
+      // crossing (the floor's bumps are not wall), its part in the band; a wall too steep for
+      // two points in the band is the line from the run's lowest point to its first point
+      // above the band.
+      std::vector<SurfacePoint> run{p};
+      for (int j = c - step; j != b - step && section[j].z < run.back().z; j -= step)
+        run.push_back(section[j]);
+      for (const SurfacePoint& r : run)
+        if (r.z >= lo && r.z <= hi) wall.push_back(r);
+      if (wall.size() < 2)
+        for (auto r = run.rbegin(); r != run.rend(); ++r)
+          if (r->z > hi) {
+            wall = {run.back(), *r};
+            break;
+          }
     }
-    if (wall.size() < 2 && above) wall = {*below, *above};
     slope[side] = std::atan(std::abs(fitted_slope(wall))) * 180.0 / M_PI;
     if (std::isnan(edge[side]) || std::isnan(slope[side])) {
       f.valid = false;

@@ -82,3 +82,19 @@ TEST(FurrowProfile, AWallSteeperThanTheCellsIsTheLineAcrossIt) {
   EXPECT_NEAR(f.right_slope, std::atan(0.05 / 0.012) * 180 / M_PI, 1e-9);
   EXPECT_NEAR(f.top_width, 0.144, 1e-12);
 }
+
+TEST(FurrowProfile, FloorBumpsAreNotWall) {
+  // A floor at -50 mm with a deeper cell (-70 mm, the bottom) and bumps. Left of the bottom the
+  // climb to the surface starts at the -65 mm cell (the -42 mm bump before it is floor): its
+  // only point in the band [-56, -14] mm is -50 mm, so the wall is the line from -65 mm at
+  // y = 0.012 to the surface at 0.036, atan(0.065 / 0.024). Right of it the climb starts at the
+  // last -50 mm cell: atan(0.05 / 0.012).
+  const std::vector<SurfacePoint> s{{-0.060, 0.0},    {-0.048, -0.050}, {-0.036, -0.050},
+                                    {-0.024, -0.070}, {-0.012, -0.040}, {0.000, -0.042},
+                                    {0.012, -0.065},  {0.024, -0.050},  {0.036, 0.0}};
+  const FurrowProfile f = furrow_profile(s, 0.0, 0.1);
+  EXPECT_TRUE(f.valid) << f.note;
+  EXPECT_NEAR(f.depth, 0.07, 1e-12);
+  EXPECT_NEAR(f.left_slope, std::atan(0.065 / 0.024) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(f.right_slope, std::atan(0.05 / 0.012) * 180 / M_PI, 1e-9);
+}

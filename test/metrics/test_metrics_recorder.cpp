@@ -13,12 +13,13 @@ using vp::metrics::MetricsSettings;
 namespace {
 
 // Sphere centres (radius 6 mm) of a bin 0.3 m wide whose surface is a V furrow 40 mm deep
-// with 45 deg walls, flat at z = 0 beside it, from x = 0.9 to 1.1 m.
+// with 45 deg walls, flat 2 mm above the original surface beside it (float centres put a
+// surface at exactly 0 a hair below it), from x = 0.9 to 1.1 m.
 std::vector<Eigen::Vector3f> v_furrow_cloud() {
   std::vector<Eigen::Vector3f> c;
   for (int i = -75; i <= 75; ++i) {
     const double y = i * 0.002;
-    const double top = std::min(-0.04 + std::abs(y), 0.0);
+    const double top = std::min(-0.04 + std::abs(y), 0.002);
     for (double x = 0.9; x <= 1.1; x += 0.004)
       c.emplace_back(float(x), float(y), float(top - 0.006));
   }

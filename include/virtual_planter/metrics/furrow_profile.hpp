@@ -10,11 +10,12 @@
 //   depth     surface_z - z_b;
 //   top width y_r - y_l, where the section, walked outward from the bottom on each side,
 //             first reaches surface_z (linear interpolation between cells);
-//   walls     on each side the points between the bottom and that crossing whose height lies in
+//   walls     on each side the run of points that climbs without a break (each higher than the
+//             one inside it) from the furrow to that crossing, its points with heights in
 //             [z_b + 0.2 depth, z_b + 0.8 depth] (the wall without its rounded foot and lip),
-//             fitted by least squares z = a + b y; slope = atan |b| in degrees. A wall with
-//             fewer than two points in that band (steeper than the cells resolve) is the line
-//             through the last point below the band and the first above it.
+//             fitted by least squares z = a + b y; slope = atan |b| in degrees. The floor's
+//             bumps are not wall. A wall too steep for two points in that band is the line from
+//             the run's lowest point to its first point above the band.
 // `valid` is false with `note` saying why when there is no furrow (depth <= 0), a side never
 // reaches the surface (width and that wall NaN), or a wall has fewer than two points (NaN).
 #pragma once
