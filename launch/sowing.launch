@@ -9,6 +9,9 @@
      shape      seed shape of config/seeds.yaml: horse_tooth, spherical, wedge, irregular, or
                 mix (the four in turn)
      output     default output/<scenario>/<speed>_<shape> under the current directory
+     record     true: rosbag record writes <output>/run.bag (seed states, /tf, /tf_static, /clock,
+                joint_states, the soil cloud, the body wrenches, the metrics results and
+                markers); play it back with playback.launch bag:=<output>/run.bag
      duration, cache, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
      Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),
      joints.csv, seeds.csv (every seed's trajectory), metrics.json and metrics.csv (every
@@ -26,6 +29,7 @@
   <arg name="rviz" default="$(find virtual_planter)/config/rviz/$(arg scenario).rviz"/>
   <arg name="startup_timeout" default="600"/>
   <arg name="step_timeout" default="60"/>
+  <arg name="record" default="false"/>
   <include file="$(find virtual_planter)/launch/coupled.launch">
     <arg name="case" value="$(arg scenario)"/>
     <arg name="case_file" value="$(arg scenario_file)"/>
@@ -39,6 +43,13 @@
     <arg name="startup_timeout" value="$(arg startup_timeout)"/>
     <arg name="step_timeout" value="$(arg step_timeout)"/>
   </include>
+  <!-- Not required: vp_launch stops it (SIGINT: it writes what it has queued and closes the
+       bag) once the simulation nodes have ended. -->
+  <node if="$(arg record)" name="record" pkg="rosbag" type="record"
+        args="--output-name=$(arg output)/run.bag --tcpnodelay /dem/seed_states /tf /tf_static
+              /clock /joint_states /dem/soil_cloud /dem/seed_markers /coupling/body_wrenches
+              /metrics/seed_events /metrics/displacements /metrics/spacing /metrics/furrow
+              /metrics/markers"/>
   <node name="metrics_node" pkg="virtual_planter" type="metrics_node" output="screen"
         required="true">
     <param name="output_dir" value="$(arg output)"/>

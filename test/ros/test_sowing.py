@@ -13,7 +13,10 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
   - metrics_node: every released seed gets its t1 and t4 events (metrics/seed_events and
     metrics.json), and the spacing on metrics/spacing equals the one computed here from the
     seeds' final positions in seeds.csv; metrics.json, metrics.csv and the furrow profile at
-    the case's station are written."""
+    the case's station are written;
+  - record:=true: run.bag holds every seed state dem_node published (as many as seeds.csv has
+    times) and the other recorded topics; playback.launch plays it to the end (exit 0, "run
+    complete"), publishing the bag's /clock and metrics."""
 import csv
 import json
 import math
@@ -24,6 +27,7 @@ import threading
 import time
 import unittest
 
+import rosbag
 import rospkg
 import rospy
 import rostest
@@ -72,7 +76,7 @@ class Sowing(unittest.TestCase):
             p = subprocess.run(
                 [vp_launch_program(), "sowing.launch", "scenario:=short",
                  "scenario_file:=" + os.path.join(PKG, "test", "ros", "sowing_short.yaml"),
-                 "output:=" + cls.out, "cache:=" + os.path.join(cls.dir, "beds")],
+                 "output:=" + cls.out, "cache:=" + os.path.join(cls.dir, "beds"), "record:=true"],
                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
                 timeout=900)
             result.update(rc=p.returncode, text=p.stdout)
@@ -233,6 +237,35 @@ class Sowing(unittest.TestCase):
               % (f.station, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope, f.right_slope, f.note))
         self.assertGreater(f.depth, 0.5 * SOWING_DEPTH)
         self.assertTrue(self.metrics_markers, "no message on /metrics/markers")
+
+
+    def test_bag_holds_every_seed_state_and_plays_back(self):
+        # seeds.csv has a row per seed at every seed state dem_node published with seeds in it
+        # (the first ones, before the first release, are empty).
+        times = sorted({round(float(r["time"]), 6) for r in rows(os.path.join(self.out, "seeds.csv"))})
+        path = os.path.join(self.out, "run.bag")
+        with rosbag.Bag(path) as bag:
+            info = bag.get_type_and_topic_info().topics
+            counts = {t: info[t].message_count for t in info}
+            stamps = sorted(round(m.header.stamp.to_sec(), 6) for _, m, _ in
+                            bag.read_messages(topics=["/dem/seed_states"]) if m.seeds)
+        print("run.bag: %s" % counts)
+        self.assertEqual(stamps, times)
+        for topic in ("/tf", "/tf_static", "/clock", "/joint_states", "/dem/soil_cloud",
+                      "/coupling/body_wrenches", "/metrics/seed_events", "/metrics/spacing",
+                      "/metrics/furrow", "/metrics/markers"):
+            self.assertGreater(counts.get(topic, 0), 0, topic)
+        spacing = []
+        sub = rospy.Subscriber("/metrics/spacing", Spacing, spacing.append)
+        p = subprocess.run([vp_launch_program(), "playback.launch", "bag:=" + path, "gui:=false",
+                            "rate:=4"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True, timeout=300)
+        sub.unregister()
+        self.assertEqual(p.returncode, 0, p.stdout[-3000:])
+        self.assertTrue(last_line(p.stdout).startswith("run complete"), p.stdout[-2000:])
+        self.assertTrue(spacing, "the bag's /metrics/spacing did not play")
+        self.assertAlmostEqual(spacing[-1].final_positions.mean,
+                               self.spacing[-1].final_positions.mean, places=12)
 
 
 if __name__ == "__main__":
