@@ -5,7 +5,8 @@ in config/scenarios/ (and planter.rviz for the planter) from config/rviz/templat
 a scenario metrics_node's markers (metrics/markers: seeds by shape, paths, t1-t4, labels, furrow
 contours), and an orbit camera framing the bin: focal point at the bin's centre, distance 1.6 x its larger
 horizontal size (at least 0.6 m); for a scenario (a long bin) the camera follows the machine
-instead (target frame furrower, focal point 0.4 m behind the share tip, distance 2 m). Run after adding a case or changing a bin:
+instead (target frame furrower, focal point 0.4 m behind the share tip, distance 2 m); and
+sown_row.rviz, quick's view of the row's first metre from above (for playback screenshots). Run after adding a case or changing a bin:
     /usr/bin/python3 scripts/make_rviz_configs.py          (--check: exit 1 if any is stale)"""
 import os
 import re
@@ -74,6 +75,14 @@ def main():
             wanted[file[:-5] + ".rviz"] = config_text(
                 template, "%s %s" % (os.path.basename(folder), file), length_m(bed["length"]),
                 length_m(bed["width"]), case["mbd"]["contact_bodies"], folder == FOLDERS[1])
+    # The sown row seen from above at the start of a scenario's bin (playback of a bag: the
+    # seeds' labels, paths and t1-t4 lines, the furrow contours), as quick.rviz otherwise.
+    wanted["sown_row.rviz"] = re.sub(
+        r"Distance: [0-9.]+\n(\s+)Focal Point:\n\s+X: [-0-9.]+\n\s+Y: 0.0\n\s+Z: 0.0\n"
+        r"\s+Pitch: [0-9.]+\n\s+Yaw: [0-9.]+\n\s+Target Frame: furrower",
+        lambda m: ("Distance: 1.30\n{0}Focal Point:\n{0}  X: 0.550\n{0}  Y: 0.0\n{0}  Z: 0.0\n"
+                   "{0}Pitch: 0.90\n{0}Yaw: 3.6\n{0}Target Frame: world").format(m.group(1)),
+        wanted["quick.rviz"]).replace("scenarios quick.yaml", "the sown row (scenario quick)")
     # The planter alone (urdf/planter.urdf, its four soil-engaging parts), as in bench_planter.
     wanted["planter.rviz"] = wanted["bench_planter.rviz"].replace(
         "cases bench_planter.yaml", "the planter (urdf/planter.urdf)")
