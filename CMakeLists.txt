@@ -203,7 +203,8 @@ install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # vp_launch: on PATH once a workspace setup.bash is sourced (devel/bin, install/bin); vp_exec: the launch
 # files' way to run a program of the package (found as $(find virtual_planter)/scripts/vp_exec).
-catkin_install_python(PROGRAMS scripts/vp_launch DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep
+  DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(PROGRAMS scripts/vp_exec DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 # ---- tests: GoogleTest beside each layer, rostest under test/ros ----
@@ -278,5 +279,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/node_failures.test)
   add_rostest(test/ros/launch_conventions.test DEPENDENCIES vp_resolve_case)
   add_rostest(test/ros/sowing.test DEPENDENCIES vp_resolve_case)
+  add_rostest(test/ros/sweep.test DEPENDENCIES vp_resolve_case)
   add_dependencies(tests mbd_node dem_node metrics_node vp_resolve_case test_coupled_run)
 endif()

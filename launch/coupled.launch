@@ -12,6 +12,7 @@
        shape      mbd.seed_meter.shape, a shape of the seeds file (cases with a seed meter)
        output     the run's folder (default: output/coupled/<case> under the current directory)
        cache      folder of the settled beds (default: output/beds under the current directory)
+       bed_seed   dem.bed.seed, the bed's random seed (replicates of a run on another bed)
        gui        true: rviz with rviz:=FILE (default config/rviz/<case>.rviz)
      The case is checked first (vp_resolve_case: one line naming the file, key or argument)
      and loaded into a cleared /coupling namespace, so no key of an earlier run on the same
@@ -24,6 +25,7 @@
   <arg name="shape" default=""/>
   <arg name="output" default="$(optenv PWD .)/output/coupled/$(arg case)"/>
   <arg name="cache" default="$(optenv PWD .)/output/beds"/>
+  <arg name="bed_seed" default=""/>
   <arg name="gui" default="false"/>
   <arg name="rviz" default="$(find virtual_planter)/config/rviz/$(arg case).rviz"/>
   <arg name="startup_timeout" default="600"/>
@@ -42,6 +44,7 @@
     <param if="$(eval duration != '')" name="duration" value="$(arg duration)"/>
     <param if="$(eval shape != '')" name="mbd/seed_meter/shape" value="$(arg shape)"/>
     <param name="dem/cache" value="$(arg cache)"/>
+    <param if="$(eval bed_seed != '')" name="dem/bed/seed" value="$(arg bed_seed)"/>
   </group>
 
   <node name="mbd_node" pkg="virtual_planter" type="mbd_node" output="screen" required="true">

@@ -12,7 +12,7 @@
      record     true: rosbag record writes <output>/run.bag (seed states, /tf, /tf_static, /clock,
                 joint_states, the soil cloud, the body wrenches, the metrics results and
                 markers); play it back with playback.launch bag:=<output>/run.bag
-     duration, cache, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
+     duration, cache, bed_seed, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
      Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),
      joints.csv, seeds.csv (every seed's trajectory), metrics.json and metrics.csv (every
      seed's events and displacements, the spacing figures, the furrow profiles), summary.json
@@ -30,6 +30,7 @@
   <arg name="startup_timeout" default="600"/>
   <arg name="step_timeout" default="60"/>
   <arg name="record" default="false"/>
+  <arg name="bed_seed" default=""/>
   <include file="$(find virtual_planter)/launch/coupled.launch">
     <arg name="case" value="$(arg scenario)"/>
     <arg name="case_file" value="$(arg scenario_file)"/>
@@ -38,6 +39,7 @@
     <arg name="duration" value="$(arg duration)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="cache" value="$(arg cache)"/>
+    <arg name="bed_seed" value="$(arg bed_seed)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="startup_timeout" value="$(arg startup_timeout)"/>
