@@ -200,6 +200,8 @@ struct Multibody::Impl {
   void update_kinematics();
   void solve_joint_forces();
   int movable_link(const std::string& joint) const;
+  // The link's index; MbdError "<where>no link 'name'; links: ..." for an unknown name.
+  int link_index(const std::string& name, const std::string& where) const;
   std::vector<std::string> movable_names() const;
   // Link origin minus centre of mass, world frame: R_wc (-R_LC^T c).
   Eigen::Vector3d origin_offset(int i) const {
@@ -425,20 +427,23 @@ void Multibody::Impl::setup_terms() {
   for (const auto& [i, t] : by_link) terms.push_back(t);
 }
 
+int Multibody::Impl::link_index(const std::string& name, const std::string& where) const {
+  const auto it = link_by_name.find(name);
+  if (it == link_by_name.end()) {
+    std::vector<std::string> names;
+    for (const LinkInfo& L : links) names.push_back(L.name);
+    throw MbdError(where + "no link " + quote(name) + "; links: " + join(names));
+  }
+  return it->second;
+}
+
 void Multibody::Impl::setup_loops() {
   for (const LoopJoint& spec : settings.loops) {
     const std::string where = origin + ": loop joint " + quote(spec.joint) + ": ";
     LoopTerm t;
     t.joint = spec.joint;
-    for (const auto& [name, index] : {std::pair{&spec.link, &t.link}, {&spec.frame, &t.frame}}) {
-      const auto it = link_by_name.find(*name);
-      if (it == link_by_name.end()) {
-        std::vector<std::string> names;
-        for (const LinkInfo& L : links) names.push_back(L.name);
-        throw MbdError(where + "no link " + quote(*name) + "; links: " + join(names));
-      }
-      *index = it->second;
-    }
+    t.link = link_index(spec.link, where);
+    t.frame = link_index(spec.frame, where);
     // The movable joints between each link and the root; identical chains: nothing to close.
     auto chain = [&](int i) {
       std::vector<int> dofs_of;
@@ -657,10 +662,7 @@ std::vector<std::string> Multibody::link_names() const {
 }
 
 int Multibody::link_index(const std::string& name) const {
-  const auto it = impl_->link_by_name.find(name);
-  if (it == impl_->link_by_name.end())
-    throw MbdError(impl_->origin + ": no link " + quote(name) + "; links: " + join(link_names()));
-  return it->second;
+  return impl_->link_index(name, impl_->origin + ": ");
 }
 
 std::vector<std::string> Multibody::joint_names() const {

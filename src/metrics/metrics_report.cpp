@@ -86,31 +86,24 @@ MetricsReport make_report(const std::vector<SeedEvents>& seeds, double speed, do
   r.target = target;
   r.seeds = seeds;
   r.furrow = furrow;
-  std::map<std::string, std::pair<std::vector<Eigen::Vector3d>, std::vector<Eigen::Vector3d>>> by;
+  // Per shape and for all seeds: the cover and the compaction displacements.
+  using Displacements = std::pair<std::vector<Eigen::Vector3d>, std::vector<Eigen::Vector3d>>;
+  std::map<std::string, Displacements> by;
+  Displacements all;
   std::vector<double> final_x, t1_x;
   for (const SeedEvents& e : seeds) {
     if (e.complete()) ++r.complete;
-    auto& [cover, compaction] = by[e.shape];
-    auto& [all_cover, all_compaction] =
-        by["\x7f"
-           "all"];  // sorts last
-    if (e.has_cover()) {
-      cover.push_back(e.cover());
-      all_cover.push_back(e.cover());
-    }
-    if (e.has_compaction()) {
-      compaction.push_back(e.compaction());
-      all_compaction.push_back(e.compaction());
+    for (Displacements* d : {&by[e.shape], &all}) {
+      if (e.has_cover()) d->first.push_back(e.cover());
+      if (e.has_compaction()) d->second.push_back(e.compaction());
     }
     if (e.ever_at_rest) final_x.push_back(e.last_position.x());
     if (e.reached[kT1]) t1_x.push_back(e.position[kT1].x());
   }
   for (const auto& [shape, d] : by)
-    r.displacements.push_back({shape == "\x7f"
-                                        "all"
-                                   ? "all"
-                                   : shape,
-                               component_stats(d.first), component_stats(d.second)});
+    r.displacements.push_back({shape, component_stats(d.first), component_stats(d.second)});
+  if (!seeds.empty())
+    r.displacements.push_back({"all", component_stats(all.first), component_stats(all.second)});
   r.final_spacing = spacing_stats(final_x, target);
   r.t1_spacing = spacing_stats(t1_x, target);
   const int incomplete = static_cast<int>(seeds.size()) - r.complete;

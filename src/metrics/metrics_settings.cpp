@@ -6,6 +6,14 @@ using config::ConfigNode;
 using config::Dimension;
 using config::Range;
 
+PartsX parts_x(const MetricsSettings& s, const std::function<double(const std::string&)>& frame_x) {
+  PartsX p;
+  for (const std::string& disc : s.discs) p.discs += frame_x(disc);
+  p.discs /= static_cast<double>(s.discs.size());
+  p.press_wheel = frame_x(s.press_wheel);
+  return p;
+}
+
 MetricsSettings load_metrics_settings(const ConfigNode& n) {
   MetricsSettings s;
   const Range distance = Range::closed(-1.0, 1.0);

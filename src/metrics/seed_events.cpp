@@ -1,6 +1,7 @@
 #include "virtual_planter/metrics/seed_events.hpp"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@ namespace vp::metrics {
 namespace {
 
 constexpr double kTimeEps = 1e-9;  // s, round-off of sample times
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -62,22 +64,15 @@ void SeedEventTracker::add(double time, const PartsX& parts, const std::vector<S
       e.position[ev] = s.position;
     };
     const double x = s.position.x();
-    if (at_rest(-1e300)) e.ever_at_rest = true;
-    if (!tr.reached_by_discs && parts.discs - c.discs_reach >= x) {
-      tr.reached_by_discs = true;
-      tr.reached_time = time;
-    }
-    if (!e.reached[kT1] && at_rest(-1e300) &&
-        (!tr.reached_by_discs || tr.rest_since < tr.reached_time))
-      mark(kT1);
-    if (!e.reached[kT2] && parts.discs - c.discs_passed >= x) {
-      mark(kT2);
-      tr.cover_since = time;
-    }
-    if (e.reached[kT2] && !e.reached[kT3] && at_rest(tr.cover_since)) mark(kT3);
-    if (tr.wheel_since < 0.0 && parts.press_wheel - c.press_wheel_passed >= x)
+    const bool resting = at_rest(-kInf);
+    if (resting) e.ever_at_rest = true;
+    if (tr.reached_time == kInf && parts.discs - c.discs_reach >= x) tr.reached_time = time;
+    if (!e.reached[kT1] && resting && tr.rest_since < tr.reached_time) mark(kT1);
+    if (!e.reached[kT2] && parts.discs - c.discs_passed >= x) mark(kT2);
+    if (e.reached[kT2] && !e.reached[kT3] && at_rest(e.time[kT2])) mark(kT3);
+    if (tr.wheel_since == kInf && parts.press_wheel - c.press_wheel_passed >= x)
       tr.wheel_since = time;
-    if (tr.wheel_since >= 0.0 && !e.reached[kT4] && at_rest(tr.wheel_since)) mark(kT4);
+    if (!e.reached[kT4] && at_rest(tr.wheel_since)) mark(kT4);
   }
 }
 
@@ -92,13 +87,13 @@ std::vector<SeedEvents> SeedEventTracker::seeds() const {
     std::string why;
     auto add = [&why](const std::string& s) { why += (why.empty() ? "" : "; ") + s; };
     if (!e.reached[kT1])
-      add(tr.reached_by_discs ? "t1 missing: the discs reached it before it came to rest"
-                              : "t1 missing: not at rest yet");
+      add(tr.reached_time < kInf ? "t1 missing: the discs reached it before it came to rest"
+                                 : "t1 missing: not at rest yet");
     if (!e.reached[kT2]) add("t2 missing: the discs have not passed it");
     if (e.reached[kT2] && !e.reached[kT3]) add("t3 missing: not at rest since it was covered");
     if (!e.reached[kT4])
-      add(tr.wheel_since < 0.0 ? "t4 missing: the press wheel has not passed it"
-                               : "t4 missing: not at rest since the press wheel passed");
+      add(tr.wheel_since == kInf ? "t4 missing: the press wheel has not passed it"
+                                 : "t4 missing: not at rest since the press wheel passed");
     if (!why.empty() && finished_)
       why += " (the run ended at t = " + std::to_string(last_time_) + " s)";
     e.incomplete = why;

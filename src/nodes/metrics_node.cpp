@@ -126,31 +126,24 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const double t = m->header.stamp.toSec();
     const bool last = t + period > end - 1e-9;
     // The parts at this sample's time from tf (it may lag the seed states by a frame).
-    std::vector<std::string> frames = ms.discs;
-    frames.push_back(ms.press_wheel);
-    std::vector<double> x(frames.size());
     const ros::WallTime give_up =
         ros::WallTime::now() + ros::WallDuration(last ? 2.0 : p.step_timeout);
-    for (std::size_t i = 0; i < frames.size(); ++i) {
+    const vp::metrics::PartsX parts = vp::metrics::parts_x(ms, [&](const std::string& frame) {
       std::optional<double> v;
-      while (!(v = frame_x(tf, frames[i], m->header.stamp, false))) {
+      while (!(v = frame_x(tf, frame, m->header.stamp, false))) {
         if (!ros::ok()) throw CouplingError("metrics_node: shut down while waiting for /tf");
         if (ros::WallTime::now() > give_up) {
-          v = frame_x(tf, frames[i], m->header.stamp, true);
+          v = frame_x(tf, frame, m->header.stamp, true);
           if (!v)
             throw CouplingError(
-                "/tf: no transform world -> " + frames[i] + " near t = " + std::to_string(t) +
+                "/tf: no transform world -> " + frame + " near t = " + std::to_string(t) +
                 " s (is robot_state_publisher running? " + "metrics.parts names the frames)");
           break;
         }
         ros::WallDuration(0.005).sleep();
       }
-      x[i] = *v;
-    }
-    vp::metrics::PartsX parts;
-    for (std::size_t i = 0; i < ms.discs.size(); ++i) parts.discs += x[i];
-    parts.discs /= static_cast<double>(ms.discs.size());
-    parts.press_wheel = x.back();
+      return *v;
+    });
     std::vector<vp::metrics::SeedSample> samples;
     for (const auto& s : m->seeds) {
       const Eigen::Vector3d pos(s.pose.position.x, s.pose.position.y, s.pose.position.z);

@@ -93,17 +93,16 @@ int main(int argc, char** argv) {
         const auto now = dem.seeds();
         seeds->write(w.end_time, now);
         if (metrics) {
-          vp::metrics::PartsX parts{0.0, x_of(c.metrics.press_wheel)};
-          for (const auto& d : c.metrics.discs) parts.discs += x_of(d) / c.metrics.discs.size();
           std::vector<vp::metrics::SeedSample> samples;
           for (const auto& seed : now) samples.push_back({seed.id, seed.shape, seed.position});
-          metrics->add_seeds(w.end_time, parts, samples);
+          metrics->add_seeds(w.end_time, vp::metrics::parts_x(c.metrics, x_of), samples);
         }
       }
-      if (metrics && vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate) &&
-          metrics->wants_cloud(x_of(c.metrics.furrower)))
-        metrics->add_cloud(w.end_time, x_of(c.metrics.furrower),
-                           dem.soil_cloud(c.dem.cloud_stride));
+      if (metrics && vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate)) {
+        const double share = x_of(c.metrics.furrower);
+        if (metrics->wants_cloud(share))
+          metrics->add_cloud(w.end_time, share, dem.soil_cloud(c.dem.cloud_stride));
+      }
       if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
         vp::coupling::write_surface(output, dem, c.dem.surface_cell);
       const double now = elapsed();

@@ -12,6 +12,7 @@
 // the soil within window / 2 of the station, in cells of `cell` across the row.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct MetricsSettings {
   std::string furrower = "furrower";
   FurrowSettings furrow;
 };
+
+// The parts' x (PartsX: the discs' mean, the press wheel) from the world x of each frame,
+// frame_x(name) in m, asked for the discs in order, then the press wheel.
+PartsX parts_x(const MetricsSettings& s, const std::function<double(const std::string&)>& frame_x);
 
 // Reads the `metrics` node `n` (ranges: rest_distance (0, 0.1] m, times (0, 10] s, distances
 // [-1, 1] m, window and cell (0, 0.2] m, stations [-100, 100] m); ConfigError naming the key.

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -109,10 +110,10 @@ class SeedEventTracker {
     SeedEvents e;
     Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // where the current rest began
     double rest_since = 0.0;                           // and when
-    double cover_since = -1.0;                         // t2, from which t3's rest counts
-    double wheel_since = -1.0;  // press wheel passed, from which t4's rest counts
-    bool reached_by_discs = false;
-    double reached_time = 0.0;  // when the discs reached it (valid once reached_by_discs)
+    // When the discs reached it and the press wheel passed it (+inf: not yet); t3's rest counts
+    // from t2 (e.time[kT2]), t4's from wheel_since.
+    double reached_time = std::numeric_limits<double>::infinity();
+    double wheel_since = std::numeric_limits<double>::infinity();
   };
   EventSettings settings_;
   std::map<std::int64_t, Track> tracks_;
