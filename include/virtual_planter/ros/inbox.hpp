@@ -2,8 +2,12 @@
 // callback queue, so a node waits for exactly this topic, on wall time, and never spins on
 // anything else meanwhile. The coupling publishers latch their last message, so a message
 // published while a subscriber's connection is still being set up reaches it once it is; no
-// message is lost at start-up and none is delivered twice. wait() returns the next message or
-// throws coupling::CouplingError naming the topic when
+// message is lost at start-up. A latched message is also sent again on every new connection to
+// its publisher (roscpp re-establishes a dropped link, and a start-up race can link twice; a
+// sweep run in CI once got step 0 twice): for messages with a `step` field (the coupling
+// messages) a message of the step last delivered is such a repeat and is dropped, so each step
+// is delivered once; a message of any other step is delivered and the caller checks it. wait()
+// returns the next message or throws coupling::CouplingError naming the topic when
 //   - the publisher that was connected is gone: it unregistered (the peer exited) or its
 //     process no longer accepts connections (killed, crashed; peer_check.hpp, checked once a
 //     second while waiting), or
@@ -16,13 +20,20 @@
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 
+#include <cstdint>
 #include <deque>
 #include <string>
+#include <type_traits>
 
 #include "virtual_planter/coupling/coupling_error.hpp"
 #include "virtual_planter/ros/peer_check.hpp"
 
 namespace vp::ros_io {
+
+template <class Msg, class = void>
+struct HasStep : std::false_type {};
+template <class Msg>
+struct HasStep<Msg, std::void_t<decltype(Msg::step)>> : std::true_type {};
 
 template <class Msg>
 class Inbox {
@@ -30,8 +41,8 @@ class Inbox {
   Inbox(ros::NodeHandle& nh, const std::string& topic, const std::string& peer)
       : topic_(nh.resolveName(topic)), peer_(peer) {
     ros::SubscribeOptions ops = ros::SubscribeOptions::create<Msg>(
-        topic, 1000, [this](const typename Msg::ConstPtr& m) { messages_.push_back(m); },
-        ros::VoidPtr(), &queue_);
+        topic, 1000, [this](const typename Msg::ConstPtr& m) { receive(m); }, ros::VoidPtr(),
+        &queue_);
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
     sub_ = nh.subscribe(ops);
   }
@@ -82,6 +93,14 @@ class Inbox {
   }
 
  private:
+  void receive(const typename Msg::ConstPtr& m) {
+    if constexpr (HasStep<Msg>::value) {
+      if (received_any_ && m->step == last_step_) return;  // a repeat of the latched message
+      received_any_ = true;
+      last_step_ = m->step;
+    }
+    messages_.push_back(m);
+  }
   void check_ok() const {
     if (!ros::ok())
       throw coupling::CouplingError(topic_ + ": node shut down while waiting for " + peer_);
@@ -100,6 +119,8 @@ class Inbox {
   bool paused_ = false;
   std::deque<typename Msg::ConstPtr> messages_;
   bool connected_ = false;
+  bool received_any_ = false;
+  std::uint64_t last_step_ = 0;
 };
 
 }  // namespace vp::ros_io
