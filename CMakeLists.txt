@@ -17,7 +17,7 @@ if(VP_NATIVE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
-  rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs tf2_ros message_generation)
+  rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs tf2_ros tf2_msgs message_generation)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -161,6 +161,7 @@ set_source_files_properties(src/coupling/coupled_run.cpp PROPERTIES COMPILE_DEFI
 add_library(vp_ros
   src/ros/conversions.cpp
   src/ros/metrics_conversions.cpp
+  src/ros/metrics_feed.cpp
   src/ros/node_params.cpp
   src/ros/peer_check.cpp)
 target_include_directories(vp_ros PUBLIC ${catkin_INCLUDE_DIRS})
@@ -172,6 +173,16 @@ add_executable(dem_node src/nodes/dem_node.cpp)
 target_link_libraries(dem_node vp_ros)
 add_executable(metrics_node src/nodes/metrics_node.cpp)
 target_link_libraries(metrics_node vp_ros)
+# rosbag's CMake config pulls in pluginlib's ament scripts (they need ament_package in the
+# python3 on PATH), so its two libraries are linked by name, with the include folders that
+# rosbag/bag.h reaches through pluginlib (Debian lays them out as ROS 2 does:
+# /usr/include/<name>/<name>/...).
+find_library(ROSBAG_LIBRARY rosbag REQUIRED)
+find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
+add_executable(vp_bag_metrics src/tools/vp_bag_metrics.cpp)
+target_include_directories(vp_bag_metrics PRIVATE /usr/include/pluginlib /usr/include/class_loader
+  /usr/include/rcpputils /usr/include/rcutils /usr/include/ament_index_cpp)
+target_link_libraries(vp_bag_metrics vp_ros ${ROSBAG_LIBRARY} ${ROSBAG_STORAGE_LIBRARY})
 
 # ---- command-line tools ----
 add_executable(vp_check_config src/tools/vp_check_config.cpp)
@@ -193,7 +204,7 @@ add_executable(vp_dem_bench src/tools/vp_dem_bench.cpp)
 target_link_libraries(vp_dem_bench vp_dem)
 
 install(TARGETS vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros mbd_node dem_node
-  metrics_node
+  metrics_node vp_bag_metrics
   vp_couple vp_resolve_case vp_doe vp_virtual_test vp_check_config vp_dem_bench vp_make_bed
   vp_generate_planter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -203,7 +214,7 @@ install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # vp_launch: on PATH once a workspace setup.bash is sourced (devel/bin, install/bin); vp_exec: the launch
 # files' way to run a program of the package (found as $(find virtual_planter)/scripts/vp_exec).
-catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep
+catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep scripts/vp_report
   DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(PROGRAMS scripts/vp_exec DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 

@@ -29,7 +29,8 @@
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <exec_depend>tf2_msgs</exec_depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosbag</depend>
   <depend>tf2_ros</depend>
   <exec_depend>tf2_tools</exec_depend>
   <test_depend>rostest</test_depend>

@@ -10,8 +10,9 @@
                 mix (the four in turn)
      output     default output/<scenario>/<speed>_<shape> under the current directory
      record     true: rosbag record writes <output>/run.bag (seed states, /tf, /tf_static, /clock,
-                joint_states, the soil cloud, the body wrenches, the metrics results and
-                markers); play it back with playback.launch bag:=<output>/run.bag
+                joint_states, the soil cloud, the body wrenches, the case, the metrics results
+                and markers); play it back with playback.launch bag:=<output>/run.bag, and
+                recompute the metrics with plots by vp_report <output>/run.bag
      duration, cache, bed_seed, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
      Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),
      joints.csv, seeds.csv (every seed's trajectory), metrics.json and metrics.csv (every
@@ -50,8 +51,8 @@
   <node if="$(arg record)" name="record" pkg="rosbag" type="record"
         args="--output-name=$(arg output)/run.bag --tcpnodelay /dem/seed_states /tf /tf_static
               /clock /joint_states /dem/soil_cloud /dem/seed_markers /coupling/body_wrenches
-              /metrics/seed_events /metrics/displacements /metrics/spacing /metrics/furrow
-              /metrics/markers"/>
+              /metrics/case /metrics/seed_events /metrics/displacements /metrics/spacing
+              /metrics/furrow /metrics/markers"/>
   <node name="metrics_node" pkg="virtual_planter" type="metrics_node" output="screen"
         required="true">
     <param name="output_dir" value="$(arg output)"/>

@@ -16,7 +16,12 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
     the case's station are written;
   - record:=true: run.bag holds every seed state dem_node published (as many as seeds.csv has
     times) and the other recorded topics; playback.launch plays it to the end (exit 0, "run
-    complete"), publishing the bag's /clock and metrics."""
+    complete"), publishing the bag's /clock and metrics;
+  - vp_report on the bag: report.json and metrics.csv equal the live metrics.json and
+    metrics.csv byte for byte, draught.csv is the coupling record's -F_x of every body at every
+    step, report.md and the six plots are written; on a missing path, a bag without the run's
+    topics, an empty bag and a truncated bag it exits 1 with one line naming the bag and what is
+    missing, and leaves the output folder as it was."""
 import csv
 import json
 import math
@@ -33,7 +38,7 @@ import rospy
 import rostest
 import tf2_ros
 from virtual_planter.msg import BodyWrenches, FurrowProfiles, SeedEvents, SeedStates, Spacing
-from vp_launch_support import last_line, vp_launch_program
+from vp_launch_support import last_line, vp_launch_program, workspace_program
 from visualization_msgs.msg import Marker, MarkerArray
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
@@ -266,6 +271,68 @@ class Sowing(unittest.TestCase):
         self.assertTrue(spacing, "the bag's /metrics/spacing did not play")
         self.assertAlmostEqual(spacing[-1].final_positions.mean,
                                self.spacing[-1].final_positions.mean, places=12)
+
+    def report(self, source, output):
+        return subprocess.run([workspace_program("vp_report"), source, "--output", output],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              universal_newlines=True, timeout=300)
+
+    def test_report_from_the_bag_equals_the_live_metrics(self):
+        out = os.path.join(self.dir, "report")
+        p = self.report(os.path.join(self.out, "run.bag"), out)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        print(p.stdout)
+        for mine, live in (("report.json", "metrics.json"), ("metrics.csv", "metrics.csv")):
+            with open(os.path.join(out, mine)) as a, open(os.path.join(self.out, live)) as b:
+                self.assertEqual(a.read(), b.read(), mine)
+        record = rows(os.path.join(self.out, "coupling.csv"))
+        draught = rows(os.path.join(out, "draught.csv"))
+        bodies = [r["body"] for r in record if r["step"] == record[0]["step"]]
+        self.assertEqual(list(draught[0].keys()), ["time"] + bodies)
+        self.assertEqual(len(draught) * len(bodies), len(record))
+        for k, r in enumerate(record):
+            d = draught[k // len(bodies)]
+            self.assertTrue(math.isclose(float(d[r["body"]]), -float(r["fx"]), rel_tol=1e-8,
+                                         abs_tol=1e-9), (k, r["body"]))
+        with open(os.path.join(out, "report.md")) as f:
+            md = f.read()
+        self.assertIn("| final | ", md)
+        self.assertIn("| furrower | ", md)
+        for png in ("seeds_top", "seeds_side", "displacements", "furrow", "spacing", "draught"):
+            with open(os.path.join(out, png + ".png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
+        self.assertFalse([n for n in os.listdir(self.dir) if n.startswith(".vp_report_")])
+
+    def test_report_refuses_bad_bags_and_leaves_the_output_as_it_was(self):
+        bad = os.path.join(self.dir, "bad")
+        os.makedirs(bad)
+        with rosbag.Bag(os.path.join(bad, "empty.bag"), "w"):
+            pass
+        with rosbag.Bag(os.path.join(bad, "case_only.bag"), "w") as bag, \
+                rosbag.Bag(os.path.join(self.out, "run.bag")) as run:
+            for topic, m, t in run.read_messages(topics=["/clock", "/metrics/case"]):
+                bag.write(topic, m, t)
+        with open(os.path.join(self.out, "run.bag"), "rb") as f:
+            data = f.read()
+        with open(os.path.join(bad, "truncated.bag"), "wb") as f:
+            f.write(data[:len(data) // 2])
+        out = os.path.join(self.dir, "kept")
+        os.makedirs(out)
+        with open(os.path.join(out, "mine.txt"), "w") as f:
+            f.write("not the report's")
+        for name, says in (("missing.bag", "no such bag or run folder"),
+                           ("empty.bag", "no message on /metrics/case"),
+                           ("case_only.bag", "no message on /dem/seed_states"),
+                           ("truncated.bag", "not a readable bag")):
+            path = os.path.join(bad, name)
+            p = self.report(path, out)
+            print("%s: %s" % (name, p.stderr.strip()))
+            self.assertEqual(p.returncode, 1, name)
+            lines = p.stderr.strip().splitlines()
+            self.assertTrue(lines and lines[-1].startswith("vp_report: %s" % path), p.stderr)
+            self.assertIn(says, lines[-1])
+            self.assertEqual(os.listdir(out), ["mine.txt"], name)
+            self.assertFalse([n for n in os.listdir(self.dir) if n.startswith(".vp_report_")])
 
 
 if __name__ == "__main__":

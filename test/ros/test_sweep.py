@@ -14,6 +14,7 @@ import unittest
 
 import rospkg
 import rostest
+from vp_launch_support import workspace_program
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 HEADER = ("speed,shape,seeds,cover_dx,cover_dy,cover_dz,compact_dx,compact_dy,compact_dz,"
@@ -21,17 +22,10 @@ HEADER = ("speed,shape,seeds,cover_dx,cover_dy,cover_dz,compact_dx,compact_dy,co
 RUNS = ["1.11_horse_tooth", "1.11_wedge", "1.47_horse_tooth", "1.47_wedge"]
 
 
-def sweep_program():
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        if os.access(os.path.join(prefix, "bin", "vp_sweep"), os.X_OK):
-            return os.path.join(prefix, "bin", "vp_sweep")
-    raise RuntimeError("no bin/vp_sweep on CMAKE_PREFIX_PATH")
-
-
 def sweep(out, cache):
     return subprocess.run(
-        [sweep_program(), os.path.join(PKG, "test", "ros", "sweep_tiny.yaml"), "--speeds",
-         "1.11,1.47", "--shapes", "horse_tooth,wedge", "--output", out, "cache:=" + cache],
+        [workspace_program("vp_sweep"), os.path.join(PKG, "test", "ros", "sweep_tiny.yaml"),
+         "--speeds", "1.11,1.47", "--shapes", "horse_tooth,wedge", "--output", out, "cache:=" + cache],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=800)
 
 

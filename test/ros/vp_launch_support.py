@@ -1,15 +1,21 @@
-"""Helpers of the rostests that start runs with scripts/vp_launch (test_launch_conventions.py,
-test_sowing.py; imported from the tests' own folder)."""
+"""Helpers of the rostests that start runs with scripts/vp_launch and the other programs of the
+workspace's bin/ (test_launch_conventions.py, test_sowing.py, test_sweep.py; imported from the
+tests' own folder)."""
 import os
 import subprocess
 
 
-def vp_launch_program():
-    """bin/vp_launch of the first workspace on CMAKE_PREFIX_PATH (devel/bin or install/bin)."""
+def workspace_program(name):
+    """bin/<name> of the first workspace on CMAKE_PREFIX_PATH (devel/bin or install/bin):
+    vp_launch, vp_sweep, vp_report."""
     for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
-        if os.access(os.path.join(prefix, "bin", "vp_launch"), os.X_OK):
-            return os.path.join(prefix, "bin", "vp_launch")
-    raise RuntimeError("no bin/vp_launch on CMAKE_PREFIX_PATH")
+        if os.access(os.path.join(prefix, "bin", name), os.X_OK):
+            return os.path.join(prefix, "bin", name)
+    raise RuntimeError("no bin/%s on CMAKE_PREFIX_PATH" % name)
+
+
+def vp_launch_program():
+    return workspace_program("vp_launch")
 
 
 def vp_launch(*args, timeout=300):
