@@ -2,15 +2,15 @@
 # 4.82 m x 0.42 m bin, its soil at 15 % moisture (config/materials.yaml: the calibrated
 # soil-steel set), 5 s simulated, MBD step 3e-4 s; its speeds 0.75, 1.11 and 1.47 m/s are the
 # launch argument speed:= (vp_launch sowing.launch scenario:=paper speed:=0.75). The bin holds
-# 4.6 m of travel: 5 s at 0.75 m/s (3.75 m); at 1.11 and 1.47 m/s run the whole bin with
-# duration:=4.1 and duration:=3.1.
+# 4.6 m of travel; every speed drives the 3.75 m of the study's 5 s at 0.75 m/s (3.4 s at 1.11,
+# 2.6 s at 1.47 m/s), the same seeds at each speed (duration:= overrides).
 # Differences, and why: soil 0.15 m deep (the study's bin is 0.82 m high; the tools work 50 mm
 # deep and the deeper soil would only add cost), spheres of 4 mm radius, seeds of the reduced
 # modulus maize_dem (docs/seed_modulus.md) so that the DEM step is 3e-4 s / 15 = 2e-5 s instead
 # of the study's 9e-6 s. About 650,000 spheres in the bin; cost control as in quick.yaml.
 # Entry into the soil and the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
-duration: 5 s
+travel: 3.75 m
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:
@@ -27,7 +27,7 @@ mbd:
   drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
   contact_bodies: [furrower, left_disc, right_disc, press_wheel, seed_tube]
   initial_joints:
-    - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
+    - {joint: traction_x, position: 0.37 m, velocity: drive}
   seed_meter: {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: seed_tube,
                release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
 dem:

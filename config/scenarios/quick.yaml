@@ -2,7 +2,8 @@
 # (springs, stops and drive of config/planter.yaml) over a 3.8 m EEPA soil bin, its four
 # soil-engaging parts and the seed tube as contact bodies, the spoon-wheel meter releasing a
 # seed per 0.24 m of travel at the seed tube's inlet: ten seeds go through furrowing, covering
-# and compaction in 3.5 m of travel. Format: include/virtual_planter/coupling/coupled_case.hpp.
+# and compaction in 3.55 m of travel (3.2 s at 1.11 m/s; another speed:= drives the same
+# distance, from the same start at that speed). Format: coupling/coupled_case.hpp.
 #   vp_launch sowing.launch scenario:=quick [speed:=1.11] [shape:=horse_tooth] [gui:=true]
 # Entry into the soil: the machine starts with the share tip 20 mm before the bin's open front
 # face at working depth (a share placed inside a settled bed would blow it apart) and cuts in;
@@ -17,7 +18,7 @@
 # place for 30 ms sleeps. The run costs the machine's length of soil, not the bin's
 # (docs/benchmarks.md: run time per metre for two bin lengths, against the plain run).
 urdf: package://virtual_planter/urdf/planter.urdf
-duration: 3.2 s
+travel: 3.552 m
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:
@@ -34,7 +35,7 @@ mbd:
   drive: {joint: traction_x, speed: 1.11 m/s, ramp_time: 0 s}
   contact_bodies: [furrower, left_disc, right_disc, press_wheel, seed_tube]
   initial_joints:
-    - {joint: traction_x, position: 0.37 m, velocity: 1.11 m/s}
+    - {joint: traction_x, position: 0.37 m, velocity: drive}
   seed_meter: {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: seed_tube,
                release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
 dem:

@@ -50,11 +50,17 @@ MbdCase load_mbd(const ConfigNode& n) {
       ij.position = mbd::read_joint_quantity(
           j, {"position", Dimension::kAngle, Dimension::kLength, Range::closed(-1e3, 1e3)},
           ij.units);
-      if (j.has("velocity"))
+      if (j.has("velocity") && j.get_string("velocity") == "drive") {
+        if (!c.settings.drive || c.settings.drive->joint != ij.joint)
+          throw j.error("velocity", "is 'drive', but mbd.drive does not drive joint '" + ij.joint +
+                                        "'; give a velocity, or name the drive's joint");
+        ij.velocity = c.settings.drive->speed;
+      } else if (j.has("velocity")) {
         ij.velocity = mbd::read_joint_quantity(j,
                                                {"velocity", Dimension::kAngularVelocity,
                                                 Dimension::kVelocity, Range::closed(-1e3, 1e3)},
                                                ij.units);
+      }
       c.initial_joints.push_back(ij);
     }
   }
@@ -155,8 +161,22 @@ CoupledCase load_case(const ConfigNode& root, const std::string& package_root,
                       const std::string& base_dir) {
   CoupledCase c;
   c.urdf_file = resolve_path(root, "urdf", package_root, base_dir);
-  c.duration = root.get_quantity("duration", Dimension::kTime, Range::left_open(0.0, 1000.0));
   c.mbd = load_mbd(root.child("mbd"));
+  if (!root.has("travel") && !root.has("duration"))
+    throw root.error("duration", "is missing (or give travel: the distance driven)");
+  if (root.has("travel")) {
+    const double travel =
+        root.get_quantity("travel", Dimension::kLength, Range::left_open(0.0, 1000.0));
+    if (!c.mbd.settings.drive || !(c.mbd.settings.drive->speed > 0))
+      throw root.error("travel",
+                       "needs mbd.drive with a speed above 0 (duration = travel / speed)");
+    c.duration = travel / c.mbd.settings.drive->speed;
+    if (!(c.duration <= 1000.0))
+      throw root.error("travel",
+                       "at the drive's speed lasts over 1000 s; drive faster or less far");
+  }
+  if (root.has("duration"))  // beside travel too: the launch's duration:= wins
+    c.duration = root.get_quantity("duration", Dimension::kTime, Range::left_open(0.0, 1000.0));
   c.dem = load_dem(root.child("dem"), package_root, base_dir);
   if (root.has("metrics")) c.metrics = metrics::load_metrics_settings(root.child("metrics"));
   c.dem.requested_time_step = c.dem.time_step;

@@ -87,6 +87,38 @@ TEST(CoupledCase, RejectsInconsistentOrUnknownEntries) {
             std::string::npos);
 }
 
+// A scenario by distance: travel / drive speed is the duration, so another speed keeps the
+// distance and the drive's joint starts at the drive's speed (velocity: drive); a duration
+// beside travel wins (the launch's duration:=); travel without a drive, or velocity: drive on
+// another joint, name the key.
+TEST(CoupledCase, TravelAndDriveVelocityFollowTheDrivesSpeed) {
+  const std::string quick = read_text(kRoot + "/config/scenarios/quick.yaml");
+  const CoupledCase c = case_from(quick);
+  EXPECT_DOUBLE_EQ(c.duration, 3.552 / 1.11);
+  EXPECT_EQ(vp::coupling::step_count(c), 10667);
+  ASSERT_EQ(c.mbd.initial_joints.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.mbd.initial_joints[0].velocity, 1.11);
+  const std::string fast = replaced(quick, "speed: 1.11 m/s", "speed: 1.47 m/s");
+  const CoupledCase f = case_from(fast);
+  EXPECT_DOUBLE_EQ(f.duration, 3.552 / 1.47);
+  EXPECT_DOUBLE_EQ(f.mbd.initial_joints[0].velocity, 1.47);
+  EXPECT_DOUBLE_EQ(
+      case_from(replaced(fast, "travel: 3.552 m", "travel: 3.552 m\nduration: 2 s")).duration, 2.0);
+  EXPECT_NE(error_of([&] {
+              case_from(replaced(quick, "{joint: traction_x, position: 0.37 m, velocity: drive}",
+                                 "{joint: hanger, position: 0 rad, velocity: drive}"));
+            }).find("velocity': is 'drive', but mbd.drive does not drive joint 'hanger'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              case_from(replaced(plate_yaml(), "duration: 0.4 s", "travel: 1 m"));
+            }).find("key 'travel': needs mbd.drive"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              case_from(replaced(plate_yaml(), "duration: 0.4 s", ""));
+            }).find("key 'duration': is missing"),
+            std::string::npos);
+}
+
 TEST(CoupledCase, CostControlAndOwnPairsAreRead) {
   const std::string extra =
       "  sleep: {distance: 0.3 mm, time: 30 ms, wake_distance: 30 mm, wake_speed: 0.05 m/s,\n"

@@ -1,17 +1,23 @@
 #!/usr/bin/python3
 """rostest: vp_sweep on test/ros/sweep_tiny.yaml, speeds 1.11 and 1.47 m/s x shapes horse_tooth
-and wedge: four run folders, comparison.csv with the design's header and four rows whose numbers
-are those of each run's own metrics.json, comparison.json and the plots; started again after one
-run's outputs are removed (as a run killed midway leaves no metrics.json), it runs only that one
-and leaves the three complete runs untouched."""
+and wedge. Stopped (SIGTERM, as a user's kill or Ctrl-C) during its second run, it exits 130
+naming that run, which is left incomplete (no metrics.json) with no node left running; started
+again, it skips the first run (untouched) and runs the other three: four run folders,
+comparison.csv with the design's header and four rows whose numbers are those of each run's own
+metrics.json, comparison.json and the plots. Started a third time after one run's metrics.json
+is removed, it runs only that one, and the run is the same run (deterministic): the same
+comparison."""
 import csv
 import json
 import math
 import os
+import signal
 import subprocess
 import tempfile
+import time
 import unittest
 
+import rosnode
 import rospkg
 import rostest
 from vp_launch_support import workspace_program
@@ -22,11 +28,36 @@ HEADER = ("speed,shape,seeds,cover_dx,cover_dy,cover_dz,compact_dx,compact_dy,co
 RUNS = ["1.11_horse_tooth", "1.11_wedge", "1.47_horse_tooth", "1.47_wedge"]
 
 
+def sweep_command(out, cache):
+    return [workspace_program("vp_sweep"), os.path.join(PKG, "test", "ros", "sweep_tiny.yaml"),
+            "--speeds", "1.11,1.47", "--shapes", "horse_tooth,wedge", "--output", out,
+            "cache:=" + cache]
+
+
 def sweep(out, cache):
-    return subprocess.run(
-        [workspace_program("vp_sweep"), os.path.join(PKG, "test", "ros", "sweep_tiny.yaml"),
-         "--speeds", "1.11,1.47", "--shapes", "horse_tooth,wedge", "--output", out, "cache:=" + cache],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=800)
+    return subprocess.run(sweep_command(out, cache), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=800)
+
+
+def stopped_in_second_run(out, cache):
+    """Starts a sweep and sends it SIGTERM once its second run is coupling (coupling.csv)."""
+    p = subprocess.Popen(sweep_command(out, cache), stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, universal_newlines=True)
+    second = os.path.join(out, RUNS[1], "coupling.csv")
+    deadline = time.time() + 600
+    while not os.path.isfile(second) and p.poll() is None and time.time() < deadline:
+        time.sleep(0.2)
+    time.sleep(2.0)
+    p.send_signal(signal.SIGTERM)
+    text, _ = p.communicate(timeout=120)
+    return p.returncode, text
+
+
+def nodes_running():
+    """The run's nodes still registered with the test's master and answering."""
+    return [n for n in rosnode.get_node_names()
+            if n in ("/mbd_node", "/dem_node", "/metrics_node", "/robot_state_publisher")
+            and rosnode.rosnode_ping(n, max_count=1)]
 
 
 def close(a, b):
@@ -41,15 +72,36 @@ class Sweep(unittest.TestCase):
         cls.dir = tempfile.mkdtemp(prefix="vp_sweep_")
         cls.out = os.path.join(cls.dir, "sweep")
         cls.cache = os.path.join(cls.dir, "beds")
-        cls.first = sweep(cls.out, cls.cache)
+        cls.stopped_rc, cls.stopped_text = stopped_in_second_run(cls.out, cls.cache)
+        time.sleep(1.0)
+        cls.left_running = nodes_running()
+        first = os.path.join(cls.out, RUNS[0], "metrics.json")
+        cls.first_time = os.path.getmtime(first) if os.path.isfile(first) else None
+        cls.second_incomplete = not os.path.isfile(os.path.join(cls.out, RUNS[1], "metrics.json"))
+        cls.compared_after_stop = os.path.isfile(os.path.join(cls.out, "comparison.csv"))
+        cls.resumed = sweep(cls.out, cls.cache)
         cls.times = {r: os.path.getmtime(os.path.join(cls.out, r, "metrics.json"))
                      for r in RUNS if os.path.isfile(os.path.join(cls.out, r, "metrics.json"))}
         cls.rows_before = open(os.path.join(cls.out, "comparison.csv")).read()
         os.remove(os.path.join(cls.out, "1.47_wedge", "metrics.json"))
-        cls.second = sweep(cls.out, cls.cache)
+        cls.again = sweep(cls.out, cls.cache)
+
+    def test_stopped_during_a_run_it_names_it_and_leaves_nothing_running(self):
+        self.assertEqual(self.stopped_rc, 130, self.stopped_text[-3000:])
+        self.assertIn("vp_sweep: interrupted during run 2 of 4", self.stopped_text)
+        self.assertIn("1 runs complete are kept", self.stopped_text)
+        self.assertTrue(self.second_incomplete, "the stopped run has a metrics.json")
+        self.assertFalse(self.compared_after_stop, "a comparison written from a stopped sweep")
+        self.assertEqual(self.left_running, [], "nodes left running after the stop")
+
+    def test_started_again_it_skips_the_complete_run(self):
+        self.assertEqual(self.resumed.returncode, 0, self.resumed.stdout[-3000:])
+        self.assertEqual(self.resumed.stdout.count("complete, skipped"), 1, self.resumed.stdout)
+        self.assertIn("run 1 of 4, %s: complete, skipped" % os.path.join(self.out, RUNS[0]),
+                      self.resumed.stdout)
+        self.assertEqual(self.times[RUNS[0]], self.first_time)
 
     def test_four_runs_and_a_comparison_equal_to_their_metrics(self):
-        self.assertEqual(self.first.returncode, 0, self.first.stdout[-3000:])
         self.assertEqual(sorted(self.times), RUNS)
         with open(os.path.join(self.out, "comparison.csv")) as f:
             lines = f.read().splitlines()
@@ -81,14 +133,13 @@ class Sweep(unittest.TestCase):
             self.assertEqual(len(json.load(f)["rows"]), 4)
         self.assertTrue(os.path.isfile(os.path.join(self.out, "comparison_spacing_cv.png")))
 
-    def test_a_second_start_runs_only_what_is_missing(self):
-        self.assertEqual(self.second.returncode, 0, self.second.stdout[-3000:])
-        self.assertEqual(self.second.stdout.count("complete, skipped"), 3, self.second.stdout)
+    def test_a_third_start_runs_only_what_is_missing_and_gives_the_same_run(self):
+        self.assertEqual(self.again.returncode, 0, self.again.stdout[-3000:])
+        self.assertEqual(self.again.stdout.count("complete, skipped"), 3, self.again.stdout)
         for r in ("1.11_horse_tooth", "1.11_wedge", "1.47_horse_tooth"):
             self.assertEqual(os.path.getmtime(os.path.join(self.out, r, "metrics.json")),
                              self.times[r], r)
         self.assertTrue(os.path.isfile(os.path.join(self.out, "1.47_wedge", "metrics.json")))
-        # The rerun run is the same run (deterministic): the same comparison.
         self.assertEqual(open(os.path.join(self.out, "comparison.csv")).read(), self.rows_before)
 
 

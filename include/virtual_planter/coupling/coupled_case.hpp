@@ -3,14 +3,19 @@
 //
 //   urdf: package://virtual_planter/test/ros/plate_on_slider.urdf   # in-process runs; the ROS
 //                                           # nodes take robot_description instead
-//   duration: 0.3 s                         # simulated time, (0, 1000] s
+//   duration: 0.3 s                         # simulated time, (0, 1000] s; or
+//   travel: 3.552 m                         # the distance the drive drives, (0, 1000] m: the
+//                                           # run lasts travel / mbd.drive.speed, so a speed
+//                                           # override (speed:=) keeps the distance; a
+//                                           # duration beside it (duration:=) wins
 //   mbd:                                    # multibody_settings.hpp sections, and:
 //     simulation: {time_step: 5e-4 s, gravity: [0, 0, -9.81]}
 //     stops: {stiffness: 0, damping: 0}
 //     contact_bodies: [plate]               # links that touch the soil, each once
 //     initial_joints:                       # optional
 //       - {joint: slider, position: 2 mm, velocity: 0 m/s}   # revolute: deg, rad, rad/s
-//                                           # (bare numbers: SI of the joint's kind)
+//                                           # (bare numbers: SI of the joint's kind);
+//                                           # velocity: drive = the drive's speed (its joint)
 //     seed_meter:                           # optional; needs a drive (the ground speed)
 //       {cells: 18, spacing: 0.24 m, shape: horse_tooth, release_link: carriage,   # or shape:
 //                                           # mix: the seeds file's shapes in turn
