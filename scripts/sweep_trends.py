@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""sweep_trends.py SWEEP_DIR REPLICATES_DIR > trends.md
+
+The trends with speed of a vp_sweep comparison, against the run-to-run spread: for every
+column of SWEEP_DIR/comparison.json and every shape, the values at each speed and the change
+from the slowest to the fastest speed; the spread is the replicates' SD of REPLICATES_DIR
+(a vp_sweep of one speed and shape with --replicates N >= 2, its beds of different random
+seeds). A change counts as a trend ("up" / "down") only when it exceeds twice that SD;
+otherwise "none (within the spread)". The last column says whether the shapes agree: all the
+same trend, or which differ. Markdown on stdout."""
+import json
+import os
+import sys
+
+UNITS = {"seeds": "", "spacing_mean": "m", "spacing_sd": "m"}
+
+
+def unit(col):
+    if col in UNITS:
+        return UNITS[col]
+    return "mm" if col[:5] in ("cover", "compa") else "%"
+
+
+def scale(col):
+    return 1e3 if unit(col) == "mm" else 1.0
+
+
+def fmt(v, col):
+    if v is None:
+        return "n/a"
+    return "%.3g" % (scale(col) * v)
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    with open(os.path.join(argv[0], "comparison.json")) as f:
+        sweep = json.load(f)
+    with open(os.path.join(argv[1], "comparison.json")) as f:
+        reps = json.load(f)
+    rep_row = reps["rows"][0]
+    columns = [c for c in sweep["rows"][0] if c not in ("speed", "shape", "replicates")
+               and not c.endswith("_sd") or c == "spacing_sd"]
+    speeds = sorted(set(r["speed"] for r in sweep["rows"]))
+    shapes = [s for s in sweep["shapes"] if any(r["shape"] == s for r in sweep["rows"])]
+    print("Spread: the SD of %d replicates of %g m/s %s (beds of different random seeds)."
+          % (rep_row["replicates"], rep_row["speed"], rep_row["shape"]))
+    print("A change from %g to %g m/s is a trend only beyond twice that SD.\n"
+          % (speeds[0], speeds[-1]))
+    print("| column | unit | shape | " + " | ".join("%g m/s" % s for s in speeds) +
+          " | change | 2 SD | trend |")
+    print("|---|---|---|" + "---|" * len(speeds) + "---|---|---|")
+    agreement = {}
+    for col in columns:
+        sd = rep_row.get(col + "_sd")
+        trends = {}
+        for shape in shapes:
+            by_speed = {r["speed"]: r.get(col) for r in sweep["rows"] if r["shape"] == shape}
+            lo, hi = by_speed.get(speeds[0]), by_speed.get(speeds[-1])
+            change = hi - lo if lo is not None and hi is not None else None
+            if change is None or sd is None:
+                trend = "n/a"
+            elif abs(change) > 2 * sd:
+                trend = "up" if change > 0 else "down"
+            else:
+                trend = "none (within the spread)"
+            trends[shape] = trend
+            print("| %s | %s | %s | %s | %s | %s | %s |" % (
+                col, unit(col), shape, " | ".join(fmt(by_speed.get(s), col) for s in speeds),
+                fmt(change, col), fmt(2 * sd if sd is not None else None, col), trend))
+        kinds = sorted(set(trends.values()))
+        agreement[col] = ("all shapes: " + kinds[0]) if len(kinds) == 1 else "; ".join(
+            "%s: %s" % (k, ", ".join(s for s in shapes if trends[s] == k)) for k in kinds)
+    print("\n| column | do the shapes agree? |\n|---|---|")
+    for col in columns:
+        print("| %s | %s |" % (col, agreement[col]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
