@@ -21,6 +21,18 @@ def main():
             print(f"unreadable result file {path}: {e}")
             failed += 1
             continue
+        # A suite's own errors and failures beyond those of its cases: a test that never
+        # reached its cases (setUpClass raised, a time limit hit) leaves a suite with
+        # errors="1" and no case.
+        for suite in ([root] if root.tag == "testsuite" else []) + root.findall("testsuite"):
+            declared = int(suite.get("errors") or 0) + int(suite.get("failures") or 0)
+            found = sum(1 for c in suite.iter("testcase")
+                        if c.findall("failure") + c.findall("error"))
+            if declared > found:
+                failed += declared - found
+                print(f"FAILED suite {suite.get('name')} ({os.path.basename(path)}): "
+                      f"{declared - found} error(s) outside its test cases (set-up failed or "
+                      f"a time limit was hit; the test's log holds the reason)")
         for case in root.iter("testcase"):
             name = f"{case.get('classname')}.{case.get('name')}"
             problems = case.findall("failure") + case.findall("error")

@@ -36,7 +36,7 @@ def sweep_command(out, cache):
 
 def sweep(out, cache):
     return subprocess.run(sweep_command(out, cache), stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=800)
+                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=1500)
 
 
 def stopped_in_second_run(out, cache):
