@@ -15,9 +15,20 @@ option(VP_NATIVE "Optimise for the CPU of the build machine (AVX2/AVX-512 where 
 if(VP_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The core layers (no ROS) and their GoogleTest tests alone, with plain CMake and Debian's
+# GoogleTest: the sanitizer build of scripts/sanitize.sh. The
+# catkin build (scripts/setup.sh) leaves it off.
+option(VP_CORE_ONLY "Build only the core libraries, tools and GoogleTest tests, without catkin" OFF)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
-  rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs tf2_ros tf2_msgs message_generation)
+if(NOT VP_CORE_ONLY)
+  find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
+    rosgraph_msgs diagnostic_msgs std_srvs visualization_msgs tf2_ros tf2_msgs message_generation)
+else()
+  # catkin_package() takes the version from package.xml; without catkin it is read here.
+  file(READ package.xml VP_PACKAGE_XML)
+  string(REGEX MATCH "<version>([^<]+)</version>" VP_VERSION_TAG "${VP_PACKAGE_XML}")
+  set(virtual_planter_VERSION "${CMAKE_MATCH_1}")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -25,31 +36,33 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(urdfdom REQUIRED)
 
-# Coupling and result messages (the protocol of ../shared/design.md), generated for C++ and
-# Python; nodes depend on ${PROJECT_NAME}_generate_messages_cpp.
-add_message_files(FILES
-  BodyState.msg
-  BodyStates.msg
-  BodyWrench.msg
-  BodyWrenches.msg
-  SeedRelease.msg
-  SeedState.msg
-  SeedStates.msg
-  SeedEvent.msg
-  SeedEvents.msg
-  DisplacementStats.msg
-  Displacements.msg
-  SpacingStats.msg
-  Spacing.msg
-  FurrowProfile.msg
-  FurrowProfiles.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+if(NOT VP_CORE_ONLY)
+  # Coupling and result messages (the protocol of ../shared/design.md), generated for C++ and
+  # Python; nodes depend on ${PROJECT_NAME}_generate_messages_cpp.
+  add_message_files(FILES
+    BodyState.msg
+    BodyStates.msg
+    BodyWrench.msg
+    BodyWrenches.msg
+    SeedRelease.msg
+    SeedState.msg
+    SeedStates.msg
+    SeedEvent.msg
+    SeedEvents.msg
+    DisplacementStats.msg
+    Displacements.msg
+    SpacingStats.msg
+    Spacing.msg
+    FurrowProfile.msg
+    FurrowProfiles.msg)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
-catkin_package(
-  INCLUDE_DIRS include
-  LIBRARIES vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros
-  CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
-  std_srvs visualization_msgs tf2_ros message_runtime)
+  catkin_package(
+    INCLUDE_DIRS include
+    LIBRARIES vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros
+    CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs rosgraph_msgs diagnostic_msgs
+    std_srvs visualization_msgs tf2_ros message_runtime)
+endif()
 
 # ---- core layers: no ROS headers below this line until the nodes section ----
 add_library(vp_config
@@ -158,31 +171,33 @@ set_source_files_properties(src/coupling/coupled_run.cpp PROPERTIES COMPILE_DEFI
   "VP_VERSION=\"${virtual_planter_VERSION}\";VP_GIT_COMMIT=\"${VP_GIT_COMMIT}\"")
 
 # ---- ROS layer: conversions and the coupling nodes (thin: parameters in, messages out) ----
-add_library(vp_ros
-  src/ros/conversions.cpp
-  src/ros/metrics_conversions.cpp
-  src/ros/metrics_feed.cpp
-  src/ros/node_params.cpp
-  src/ros/peer_check.cpp)
-target_include_directories(vp_ros PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(vp_ros PUBLIC vp_coupling ${catkin_LIBRARIES})
-add_dependencies(vp_ros ${PROJECT_NAME}_generate_messages_cpp)
-add_executable(mbd_node src/nodes/mbd_node.cpp)
-target_link_libraries(mbd_node vp_ros)
-add_executable(dem_node src/nodes/dem_node.cpp)
-target_link_libraries(dem_node vp_ros)
-add_executable(metrics_node src/nodes/metrics_node.cpp)
-target_link_libraries(metrics_node vp_ros)
-# rosbag's CMake config pulls in pluginlib's ament scripts (they need ament_package in the
-# python3 on PATH), so its two libraries are linked by name, with the include folders that
-# rosbag/bag.h reaches through pluginlib (Debian lays them out as ROS 2 does:
-# /usr/include/<name>/<name>/...).
-find_library(ROSBAG_LIBRARY rosbag REQUIRED)
-find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
-add_executable(vp_bag_metrics src/tools/vp_bag_metrics.cpp)
-target_include_directories(vp_bag_metrics PRIVATE /usr/include/pluginlib /usr/include/class_loader
-  /usr/include/rcpputils /usr/include/rcutils /usr/include/ament_index_cpp)
-target_link_libraries(vp_bag_metrics vp_ros ${ROSBAG_LIBRARY} ${ROSBAG_STORAGE_LIBRARY})
+if(NOT VP_CORE_ONLY)
+  add_library(vp_ros
+    src/ros/conversions.cpp
+    src/ros/metrics_conversions.cpp
+    src/ros/metrics_feed.cpp
+    src/ros/node_params.cpp
+    src/ros/peer_check.cpp)
+  target_include_directories(vp_ros PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(vp_ros PUBLIC vp_coupling ${catkin_LIBRARIES})
+  add_dependencies(vp_ros ${PROJECT_NAME}_generate_messages_cpp)
+  add_executable(mbd_node src/nodes/mbd_node.cpp)
+  target_link_libraries(mbd_node vp_ros)
+  add_executable(dem_node src/nodes/dem_node.cpp)
+  target_link_libraries(dem_node vp_ros)
+  add_executable(metrics_node src/nodes/metrics_node.cpp)
+  target_link_libraries(metrics_node vp_ros)
+  # rosbag's CMake config pulls in pluginlib's ament scripts (they need ament_package in the
+  # python3 on PATH), so its two libraries are linked by name, with the include folders that
+  # rosbag/bag.h reaches through pluginlib (Debian lays them out as ROS 2 does:
+  # /usr/include/<name>/<name>/...).
+  find_library(ROSBAG_LIBRARY rosbag REQUIRED)
+  find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
+  add_executable(vp_bag_metrics src/tools/vp_bag_metrics.cpp)
+  target_include_directories(vp_bag_metrics PRIVATE /usr/include/pluginlib /usr/include/class_loader
+    /usr/include/rcpputils /usr/include/rcutils /usr/include/ament_index_cpp)
+  target_link_libraries(vp_bag_metrics vp_ros ${ROSBAG_LIBRARY} ${ROSBAG_STORAGE_LIBRARY})
+endif()
 
 # ---- command-line tools ----
 add_executable(vp_check_config src/tools/vp_check_config.cpp)
@@ -203,27 +218,39 @@ target_link_libraries(vp_virtual_test vp_calib)
 add_executable(vp_dem_bench src/tools/vp_dem_bench.cpp)
 target_link_libraries(vp_dem_bench vp_dem)
 
-install(TARGETS vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros mbd_node dem_node
-  metrics_node vp_bag_metrics
-  vp_couple vp_resolve_case vp_doe vp_virtual_test vp_check_config vp_dem_bench vp_make_bed
-  vp_generate_planter
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# vp_launch: on PATH once a workspace setup.bash is sourced (devel/bin, install/bin); vp_exec: the launch
-# files' way to run a program of the package (found as $(find virtual_planter)/scripts/vp_exec).
-catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep scripts/vp_report
-  DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(PROGRAMS scripts/vp_exec DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+if(NOT VP_CORE_ONLY)
+  install(TARGETS vp_config vp_dem vp_mbd vp_sowing vp_metrics vp_calib vp_coupling vp_ros mbd_node dem_node
+    metrics_node vp_bag_metrics
+    vp_couple vp_resolve_case vp_doe vp_virtual_test vp_check_config vp_dem_bench vp_make_bed
+    vp_generate_planter
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+  install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  # vp_launch: on PATH once a workspace setup.bash is sourced (devel/bin, install/bin); vp_exec: the launch
+  # files' way to run a program of the package (found as $(find virtual_planter)/scripts/vp_exec).
+  catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep scripts/vp_report
+    DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+  install(PROGRAMS scripts/vp_exec DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+endif()
 
 # ---- tests: GoogleTest beside each layer, rostest under test/ros ----
-if(CATKIN_ENABLE_TESTING)
+if(VP_CORE_ONLY)
+  find_package(GTest 1.10 REQUIRED)
+  add_custom_target(vp_core_tests)  # every GoogleTest program of the core-only build
+endif()
+if(CATKIN_ENABLE_TESTING OR VP_CORE_ONLY)
   set(VP_TEST_DEFS VP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   function(vp_gtest name source)
-    catkin_add_gtest(${name} ${source})
-    target_link_libraries(${name} ${ARGN} gtest_main)
+    if(VP_CORE_ONLY)
+      add_executable(${name} ${source})
+      target_link_libraries(${name} ${ARGN} GTest::gtest_main)
+      add_dependencies(vp_core_tests ${name})
+    else()
+      catkin_add_gtest(${name} ${source})
+      target_link_libraries(${name} ${ARGN} gtest_main)
+    endif()
     target_compile_definitions(${name} PRIVATE ${VP_TEST_DEFS})
   endfunction()
   vp_gtest(test_config_node test/config/test_config_node.cpp vp_config)
@@ -278,6 +305,10 @@ if(CATKIN_ENABLE_TESTING)
   vp_gtest(test_coupling test/coupling/test_coupling.cpp vp_coupling)
   vp_gtest(test_stream test/coupling/test_stream.cpp vp_coupling)
   vp_gtest(test_layering test/test_layering.cpp)
+endif()
+
+# ---- ROS tests: the generated messages and rostests (not in the core-only build) ----
+if(CATKIN_ENABLE_TESTING AND NOT VP_CORE_ONLY)
   vp_gtest(test_messages test/ros/test_messages.cpp ${catkin_LIBRARIES})
   target_include_directories(test_messages PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_messages ${PROJECT_NAME}_generate_messages_cpp)
