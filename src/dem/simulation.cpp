@@ -15,6 +15,12 @@ namespace vp::dem {
 
 namespace {
 
+// The coordinates of `v` as one array x0 y0 z0 x1 ...; null when v is empty (where
+// v.data()->data() would call a member function on a null pointer).
+const double* coordinates(const std::vector<Vec3>& v) {
+  return v.empty() ? nullptr : v.front().data();
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw DemError(what);
 }
@@ -355,9 +361,9 @@ void Simulation::rebuild_walls(double drift) {
 
 void Simulation::process_pairs(ContactBatch& b, ContactModel model) {
   if (b.count == 0) return;
-  const double* x = particles_.position.data()->data();
-  const double* v = particles_.velocity.data()->data();
-  const double* w = particles_.omega.data()->data();
+  const double* x = coordinates(particles_.position);
+  const double* v = coordinates(particles_.velocity);
+  const double* w = coordinates(particles_.omega);
   const double* rad = particles_.radius.data();
   const double* mass = particles_.mass.data();
   const double* inv_inertia = particles_.inv_inertia.data();
@@ -431,7 +437,7 @@ void Simulation::pair_contacts(std::int32_t first, std::int32_t last, bool bound
                                ContactBatch& hm, ContactBatch& ee) {
   const ParticleStore& p = particles_;
   NeighborList& nl = neighbors_;
-  const double* x = p.position.data()->data();
+  const double* x = coordinates(p.position);
   const double* rad = p.radius.data();
   const std::uint8_t* awake = p.awake.data();
   for (std::int32_t i = first; i < last; ++i) {
@@ -578,9 +584,9 @@ void Simulation::compute_forces(bool accumulate) {
     for (int t = me; t < threads; t += team) {
       ContactBatch& hm = batches_[2 * t];
       ContactBatch& ee = batches_[2 * t + 1];
-      Vec3* imp = &impulse[t * nb];
-      Vec3* ang = &angular[t * nb];
-      WallHit* scratch = &wall_scratch_[t * walls_.max_candidates];
+      Vec3* imp = impulse.data() + t * nb;  // data(): empty without walls or wall candidates
+      Vec3* ang = angular.data() + t * nb;
+      WallHit* scratch = wall_scratch_.data() + t * walls_.max_candidates;
       for (std::int64_t g = walls_.range[t]; g < walls_.range[t + 1]; ++g)
         gather_wall(g, hm, ee, imp, ang, scratch);
       scatter_walls(hm, ContactModel::kHertzMindlin, imp, ang);

@@ -226,7 +226,9 @@ TEST(PlanterUrdf, ParsesWithTheExpectedTree) {
     }
   }
   // Discs: each axle yawed by half the opening angle so that the discs converge rearward.
-  const auto at = [&](const char* link) { return world_pose(*model, link, {}).linear(); };
+  const auto at = [&](const char* link) -> Eigen::Matrix3d {
+    return world_pose(*model, link, {}).linear();  // a copy: the pose is a temporary
+  };
   const Eigen::Vector3d left_axle = at("left_disc") * Eigen::Vector3d::UnitY();
   const Eigen::Vector3d right_axle = at("right_disc") * Eigen::Vector3d::UnitY();
   const Eigen::Vector3d left_plane = at("left_disc") * Eigen::Vector3d::UnitX();
