@@ -16,9 +16,11 @@ if(VP_NATIVE)
   add_compile_options(-march=native)
 endif()
 # The core layers (no ROS) and their GoogleTest tests alone, with plain CMake and Debian's
-# GoogleTest: the sanitizer build of scripts/sanitize.sh. The
+# GoogleTest: the sanitizer and fuzz builds of scripts/sanitize.sh and scripts/fuzz.sh. The
 # catkin build (scripts/setup.sh) leaves it off.
 option(VP_CORE_ONLY "Build only the core libraries, tools and GoogleTest tests, without catkin" OFF)
+# libFuzzer targets of test/fuzz (clang, -fsanitize=fuzzer); only with VP_CORE_ONLY.
+option(VP_FUZZ "Build the libFuzzer targets of test/fuzz (needs VP_CORE_ONLY and clang)" OFF)
 
 if(NOT VP_CORE_ONLY)
   find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs
@@ -305,6 +307,9 @@ if(CATKIN_ENABLE_TESTING OR VP_CORE_ONLY)
   vp_gtest(test_coupling test/coupling/test_coupling.cpp vp_coupling)
   vp_gtest(test_stream test/coupling/test_stream.cpp vp_coupling)
   vp_gtest(test_layering test/test_layering.cpp)
+endif()
+if(VP_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()
 
 # ---- ROS tests: the generated messages and rostests (not in the core-only build) ----
