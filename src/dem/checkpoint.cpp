@@ -240,8 +240,6 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   sim.walls_.groups = r.get_vector<WallContactList::Group>();
   sim.walls_.triangles = r.get_vector<std::int32_t>();
   sim.walls_.range = r.get_vector<std::int64_t>();
-  sim.walls_.count_candidates();
-  sim.wall_scratch_.resize(settings.threads * sim.walls_.max_candidates);
   sim.time_ = r.get<double>();
   sim.next_id_ = r.get<std::int64_t>();
   sim.lost_ = r.get<std::int64_t>();
@@ -280,6 +278,9 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
     if (g.count < 0 || g.count > WallContactList::kMaxContacts || g.first < 0 || g.first > g.last ||
         g.last > std::int64_t(sim.walls_.triangles.size()))
       r.fail("wall contact group out of range");
+  // Only from checked groups: a group's triangle range bounds the scratch space.
+  sim.walls_.count_candidates();
+  sim.wall_scratch_.resize(settings.threads * sim.walls_.max_candidates);
   return sim;
 }
 
