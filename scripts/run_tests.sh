@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds and runs every GoogleTest and rostest of the package in the workspace that
-# scripts/setup.sh made, then prints one closing line "N passed, N failed[, N skipped]"
-# counted from the result files. Exit status 1 when the build fails, any test fails or none ran.
+# scripts/setup.sh made, fuzzes every reader for 20 s (scripts/fuzz.sh, one JUnit suite per
+# fuzzer beside the others; log .ws/fuzz.log), then prints one closing line
+# "N passed, N failed[, N skipped]" counted from the result files. Exit status 1 when the build
+# fails, any test fails or none ran.
 # One test only: bash scripts/run_tests.sh test_config_node   (a test target name)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,4 +24,7 @@ fi
 # catkin's run_tests exits 0 even when tests fail: the result files decide.
 make -C "$ws/build" "$run" 2>&1 | tee "$ws/test.log" |
   grep -E "^\[( RUN|  FAILED|==========)|\[ROSTEST\]|FAILURE" || true
+if [[ "$target" == tests ]]; then
+  bash "$root/scripts/fuzz.sh" 20 --junit "$results" 2>&1 | tee "$ws/fuzz.log" || true
+fi
 /usr/bin/python3 "$root/scripts/count_test_results.py" "$results"
