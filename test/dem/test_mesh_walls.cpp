@@ -149,6 +149,47 @@ TEST(MeshWalls, SharedEdgeForceIsContinuous) {
   EXPECT_LE((sim2.body_wrench(body2).force + sum).norm(), 1e-12 * sum.norm());
 }
 
+// An open, inconsistently wound plate is a legal wall (docs/robustness.md): the square of
+// two triangles with the second one flipped (facing -z while the first faces +z), spheres at
+// the same overlap above and below each triangle. Every sphere gets the same Hertz force, away
+// from the plate on its own side: the contact normal is the direction from the closest point to
+// the centre, not the triangles' winding, so a thin plate needs no closed or oriented mesh.
+TEST(MeshWalls, OpenInconsistentlyWoundPlateIsTwoSided) {
+  const double r = 0.005, delta0 = 1e-4, L = 0.1, dt = 1e-5;
+  const Material mat = make_material("heavy", 1e7, 1e7, 0.3);
+  const double e_star = effective_modulus(mat, mat);
+  Simulation sim(one_material(mat, make_pair(1.0, 0.0)),
+                 box_settings(Vec3(-0.01, -0.01, -0.05), Vec3(0.11, 0.11, 0.05), dt));
+  TriangleMesh plate = vp::dem::rectangle_mesh(Vec3::Zero(), {L, 0, 0}, {0, L, 0});
+  std::swap(plate.triangles[1][1], plate.triangles[1][2]);
+  const int body = sim.add_mesh_body("plate", plate, 0);
+  // Over the first triangle (below the diagonal y = x) and the flipped one (above it), the
+  // spheres below the plate 18 mm beside those above it (not touching each other).
+  const std::vector<Vec3> above = {{0.07, 0.03, 0}, {0.03, 0.07, 0}};
+  const std::vector<Vec3> below = {{0.085, 0.02, 0}, {0.02, 0.085, 0}};
+  std::vector<std::int64_t> up, down;
+  for (std::size_t k = 0; k < above.size(); ++k) {
+    up.push_back(sim.add_sphere(above[k] + Vec3(0, 0, r - delta0), r, 0));
+    down.push_back(sim.add_sphere(below[k] - Vec3(0, 0, r - delta0), r, 0));
+  }
+  sim.begin_wrench_window();
+  sim.step(1);
+  const ParticleStore& p = sim.particles();
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t k = 0; k < above.size(); ++k)
+    for (const std::int64_t id : {up[k], down[k]}) {
+      const int i = slot_of(p, id);
+      const double side = p.position[i].z() > 0 ? 1.0 : -1.0;
+      const double expected = hertz(e_star, r, r - std::abs(p.position[i].z()));
+      EXPECT_NEAR(side * p.force[i].z(), expected, 1e-9 * expected)
+          << "sphere " << id << " at " << p.position[i].transpose();
+      EXPECT_LE(p.force[i].head<2>().norm(), 1e-12 * expected);
+      sum += p.force[i];
+    }
+  EXPECT_LE(sum.norm(), 1e-9 * hertz(e_star, r, delta0));
+  EXPECT_LE(sim.body_wrench(body).force.norm(), 1e-9 * hertz(e_star, r, delta0));
+}
+
 // A convex roof ridge (two faces of slope s meeting along the y axis at z = 0, each face two
 // triangles) and a row of spheres, one per x offset across the ridge, all at height zc above
 // the ridge line. Over the faces the distance is the plane distance (s |x| + z)/sqrt(1 + s^2)

@@ -321,6 +321,33 @@ TEST(TriangleMesh, AsciiAcceptsExponentsNamelessSolidAndSeveralSolids) {
   std::filesystem::remove(path);
 }
 
+// Open meshes and inconsistent winding are read as they are: a DEM wall is two-sided (the
+// contact normal points from the closest point on the triangle to the sphere centre, whatever
+// the vertex order), so a thin plate (one layer of triangles) or a mesh with a flipped triangle
+// is a legal wall; only the mass properties of a part (mesh_volume and friends, used when the
+// planter's parts are generated) need a closed, outward mesh, and
+// mesh_closed_and_oriented_problem() says what is wrong with one.
+TEST(TriangleMesh, OpenAndInconsistentlyWoundMeshesAreRead) {
+  const std::string path = temp_path("plate.stl");
+  TriangleMesh plate = vp::dem::rectangle_mesh(V::Zero(), V(0.2, 0, 0), V(0, 0.1, 0));
+  std::swap(plate.triangles[1][1], plate.triangles[1][2]);  // the second triangle faces -z
+  vp::dem::write_stl_binary(path, plate);
+  const TriangleMesh m = vp::dem::read_stl(path);
+  EXPECT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  EXPECT_EQ(m.triangles[1], (std::array<int, 3>{0, 3, 2}));  // the order of the file
+  EXPECT_NE(vp::dem::mesh_closed_and_oriented_problem(m).find("open boundary"), std::string::npos);
+
+  TriangleMesh flipped = box(V(1, 1, 1));
+  std::swap(flipped.triangles[5][1], flipped.triangles[5][2]);
+  write_text(path, to_ascii(flipped));
+  const TriangleMesh f = vp::dem::read_stl(path);
+  EXPECT_EQ(f.triangles.size(), 12u);
+  EXPECT_NE(vp::dem::mesh_closed_and_oriented_problem(f).find("inconsistent orientation"),
+            std::string::npos);
+  std::filesystem::remove(path);
+}
+
 // ---- read errors ----
 
 TEST(TriangleMeshErrors, MissingFile) {
@@ -421,6 +448,14 @@ TEST(TriangleMeshErrors, NonFiniteCoordinateNamesTriangle) {
   write_text(path, bytes);
   expect_read_error(path, {"triangle 2", "non-finite coordinate", "inf"});
 
+  // NaN in binary triangle 7 (third vertex, z coordinate): refused, not welded into the mesh.
+  vp::dem::write_stl_binary(path, box(V(1, 1, 1)));
+  bytes = read_bytes(path);
+  const float nan = NAN;
+  std::memcpy(&bytes[84 + 7 * 50 + 12 + 24 + 8], &nan, 4);
+  write_text(path, bytes);
+  expect_read_error(path, {"triangle 7", "non-finite coordinate (vertex 2", "nan"});
+
   // Overflow by the scale is caught as well.
   write_text(path, two_facets("0 0 0", "1e300 0 0", "0 1e300 0"));
   expect_read_error(path, {"triangle 1", "non-finite coordinate"}, 1e10);
@@ -441,6 +476,14 @@ TEST(TriangleMeshErrors, DegenerateTriangleNamesIndexAndArea) {
   // -0 and 0 are the same coordinate, so they weld into one vertex.
   write_text(path, two_facets("0 0 1", "-0 0 1", "1 1 1"));
   expect_read_error(path, {"degenerate triangle 1", "repeated vertex after welding"});
+
+  // A binary file with a zero-area sliver (all three vertices on one line, as a CAD export
+  // leaves at a seam) is refused the same way, with the triangle's index in the file.
+  TriangleMesh sliver = box(V(1, 1, 1));
+  sliver.vertices.push_back(V(0.5, 0, 0));
+  sliver.triangles.push_back({0, 8, 1});  // (0,0,0), (0.5,0,0), (1,0,0)
+  vp::dem::write_stl_binary(path, sliver);
+  expect_read_error(path, {"degenerate triangle 12", "area 0 m^2", "below 1e-12"});
 
   // Small but not degenerate relative to the mesh size: accepted.
   write_text(path, two_facets("0 0 0", "1 0 0", "0.5 1e-11 0"));
