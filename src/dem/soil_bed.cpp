@@ -202,7 +202,13 @@ SoilBed cached_bed(const std::string& cache_dir, const MaterialTable& materials,
   const std::string path = cache_dir + "/bed_" + bed_cache_key(materials, p) + ".vpbed";
   if (std::filesystem::exists(path)) {
     if (progress) progress("loading cached bed " + path);
-    return load_bed(path);
+    try {
+      return load_bed(path);
+    } catch (const DemError& e) {
+      // Not regenerated behind the user's back: a damaged cache is worth knowing about.
+      throw DemError(std::string(e.what()) +
+                     "; it is a cached bed: delete it and the bed is made again");
+    }
   }
   SoilBed bed = generate_bed(materials, p, progress);
   std::filesystem::create_directories(cache_dir);

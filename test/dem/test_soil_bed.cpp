@@ -2,7 +2,8 @@
 // porosity in the band of random sphere packings with no sphere lost; every sphere lies in the
 // bin below the surface; a saved bed (its lost count included) loads back identical; the cache
 // generates once and then loads; a bin smaller than its particles and a bed file of another
-// version are refused.
+// version are refused, and so are truncated, corrupt and foreign bed files, a damaged cached
+// one included.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -136,4 +137,80 @@ TEST(SoilBed, BinSmallerThanItsParticlesIsRefused) {
     EXPECT_NE(std::string(e.what()).find("smaller than its particles"), std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+
+std::string load_error(const std::string& path) {
+  try {
+    vp::dem::load_bed(path);
+  } catch (const vp::dem::DemError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+std::string bytes_of(const std::string& path) {
+  std::stringstream bytes;
+  bytes << std::ifstream(path, std::ios::binary).rdbuf();
+  return bytes.str();
+}
+
+void write_bytes(const std::string& path, const std::string& data) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << data;
+}
+
+}  // namespace
+
+// A truncated, extended, bit-flipped, foreign or missing bed file is refused with the file and
+// the reason; a damaged file in the cache is not made again silently either: the error says it
+// is the cache's and that deleting it makes the bed again (nothing is generated).
+TEST(SoilBed, DamagedBedFilesAreRefusedByName) {
+  const std::string dir = temp_dir() + "/damaged";
+  std::filesystem::create_directories(dir);
+  SoilBed bed;  // a small hand-made bed: no settling needed for the file checks
+  bed.params = narrow_bin();
+  bed.material = soil().material(0);
+  for (int k = 0; k < 50; ++k) {
+    bed.position.push_back(Vec3(0.002 * k, 0.0, -0.01));
+    bed.radius.push_back(0.002);
+  }
+  const std::string path = dir + "/bed.vpbed", bad = dir + "/bad.vpbed";
+  vp::dem::save_bed(path, bed);
+  const std::string good = bytes_of(path);
+  EXPECT_EQ(vp::dem::load_bed(path).position, bed.position);
+
+  write_bytes(bad, good.substr(0, good.size() / 2));
+  EXPECT_EQ(load_error(bad).rfind(bad + ": bed file is truncated or has trailing bytes (", 0), 0u)
+      << load_error(bad);
+  write_bytes(bad, good + "xyz");
+  EXPECT_NE(load_error(bad).find("truncated or has trailing bytes"), std::string::npos);
+  std::string flipped = good;
+  flipped[good.size() - 200] ^= 0x01;  // a sphere's radius
+  write_bytes(bad, flipped);
+  EXPECT_EQ(load_error(bad), bad + ": bed file is corrupt (checksum mismatch)");
+  write_bytes(bad, good.substr(0, 10));
+  EXPECT_EQ(load_error(bad), bad + ": not a virtual_planter bed file (wrong file type)");
+  write_bytes(bad, "");
+  EXPECT_EQ(load_error(bad), bad + ": not a virtual_planter bed file (wrong file type)");
+  EXPECT_EQ(load_error(dir + "/none.vpbed"),
+            dir + "/none.vpbed: cannot open the bed file (missing or unreadable)");
+
+  const vp::dem::MaterialTable materials = soil();
+  const std::string cached =
+      dir + "/bed_" + vp::dem::bed_cache_key(materials, narrow_bin()) + ".vpbed";
+  write_bytes(cached, flipped);
+  int generated = 0;
+  try {
+    vp::dem::cached_bed(dir, materials, narrow_bin(),
+                        [&](const std::string& s) { generated += s.rfind("settling", 0) == 0; });
+    ADD_FAILURE() << "a damaged cached bed was accepted";
+  } catch (const vp::dem::DemError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              cached +
+                  ": bed file is corrupt (checksum mismatch); it is a cached bed: delete it and "
+                  "the bed is made again");
+  }
+  EXPECT_EQ(generated, 0);
+  std::filesystem::remove_all(dir);
 }

@@ -62,7 +62,9 @@ SoilBed load_bed(const std::string& path);
 // Hex key of everything that shapes the bed: the parameters, the material and its self-pair,
 // the file version and the engine's physics revision.
 std::string bed_cache_key(const MaterialTable& materials, const BedParameters& p);
-// Loads <cache_dir>/bed_<key>.vpbed when it exists, else generates it and saves it there.
+// Loads <cache_dir>/bed_<key>.vpbed when it exists, else generates it and saves it there. A
+// cached file that load_bed() refuses is an error (its message, and that deleting the file
+// makes the bed again), not silently made again.
 SoilBed cached_bed(const std::string& cache_dir, const MaterialTable& materials,
                    const BedParameters& p, const Progress& progress = {});
 // Adds the bin: a floor at z = lo.z and four side walls around [lo, hi] (mesh bodies "floor",
