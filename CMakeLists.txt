@@ -304,6 +304,11 @@ if(CATKIN_ENABLE_TESTING OR VP_CORE_ONLY)
   vp_gtest(test_vp_doe_cli test/calib/test_vp_doe_cli.cpp)
   target_compile_definitions(test_vp_doe_cli PRIVATE VP_DOE="$<TARGET_FILE:vp_doe>")
   add_dependencies(test_vp_doe_cli vp_doe)
+  # Bad input through the programs (docs/robustness.md); runs the built programs and scripts.
+  vp_gtest(test_program_inputs test/tools/test_program_inputs.cpp)
+  target_compile_definitions(test_program_inputs PRIVATE
+    VP_BIN_DIR="$<TARGET_FILE_DIR:vp_couple>")
+  add_dependencies(test_program_inputs vp_check_config vp_resolve_case vp_couple vp_virtual_test)
   vp_gtest(test_coupling test/coupling/test_coupling.cpp vp_coupling)
   vp_gtest(test_stream test/coupling/test_stream.cpp vp_coupling)
   vp_gtest(test_layering test/test_layering.cpp)

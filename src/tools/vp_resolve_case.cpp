@@ -68,12 +68,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    const fs::path folder =
+        fs::path(case_path).has_parent_path() ? fs::path(case_path).parent_path() : ".";
     if (!fs::is_regular_file(case_path))
       throw std::runtime_error("case file " + case_path + " does not exist; cases in " +
-                               fs::path(case_path).parent_path().string() + ": " +
-                               cases_in(fs::path(case_path).parent_path()) +
+                               folder.string() + ": " + cases_in(folder) +
                                " (case:=NAME), or give case_file:=PATH");
-    YAML::Node tree = YAML::LoadFile(case_path);
+    YAML::Node tree;
+    try {
+      tree = YAML::LoadFile(case_path);
+    } catch (const YAML::Exception& e) {  // yaml-cpp's message has the line, not the file
+      throw std::runtime_error(case_path + ": not valid YAML: " + e.what());
+    }
+    if (!tree.IsMap())
+      throw std::runtime_error(case_path + ": the top level must be a map of keys");
     if (!speed.empty()) {
       if (!tree["mbd"] || !tree["mbd"]["drive"])
         throw std::runtime_error("speed:=" + speed + ": case " + case_path +

@@ -1,0 +1,292 @@
+// Bad input as a user meets it, through the programs (docs/robustness.md): each program run on
+// a damaged or wrong file exits non-zero with a message naming the file (and the key, line or
+// triangle) and the reason, writes no result, and neither crashes nor hangs. The readers'
+// own tests (test_config_node, test_triangle_mesh, test_soil_bed, test_csv_table, ...) cover
+// each sub-case; here the programs' exit status, their one line and the outputs they leave:
+//  - vp_check_config: a scenario that is not YAML, a value in the wrong unit, a missing file;
+//  - vp_resolve_case (the launch files' check): a case that is not YAML or not a map, a speed
+//    that is not a speed;
+//  - vp_couple: a contact body whose STL is truncated, has a NaN vertex or a zero-area
+//    triangle (no coupling.csv is written);
+//  - vp_virtual_test: a calibration file with an unknown key or a value out of range.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBin = VP_BIN_DIR;
+const std::string kSource = VP_SOURCE_DIR;
+
+struct Result {
+  int status = -1;
+  std::string out, err;  // stdout, stderr
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+// A fresh folder per test.
+fs::path temp_dir() {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::path(testing::TempDir()) /
+                     ("vp_inputs_" + std::string(info->name()) + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs `command` through the shell (stdin closed); stdout and stderr apart.
+Result run(const std::string& command, const fs::path& dir) {
+  Result r;
+  const fs::path err = dir / "stderr.txt";
+  FILE* p = popen((command + " </dev/null 2>'" + err.string() + "'").c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_file(err);
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+int lines_of(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+// ---- STL files ----
+
+void put_f32(std::string& s, float f) {
+  char b[4];
+  std::memcpy(b, &f, 4);
+  s.append(b, 4);
+}
+
+// A binary STL of the triangles (each 9 coordinates); normals zero.
+std::string binary_stl(const std::vector<std::array<float, 9>>& triangles) {
+  std::string s(80, '\0');
+  const std::uint32_t n = triangles.size();
+  char b[4];
+  std::memcpy(b, &n, 4);
+  s.append(b, 4);
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) put_f32(s, 0.0f);
+    for (float v : t) put_f32(s, v);
+    s.append(2, '\0');
+  }
+  return s;
+}
+
+// A closed box of 80 x 80 x 10 mm about the origin, 12 triangles.
+std::vector<std::array<float, 9>> plate_triangles() {
+  const float x = 0.04f, y = 0.04f, z = 0.005f;
+  const float c[8][3] = {{-x, -y, -z}, {x, -y, -z}, {-x, y, -z}, {x, y, -z},
+                         {-x, -y, z},  {x, -y, z},  {-x, y, z},  {x, y, z}};
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::vector<std::array<float, 9>> out;
+  for (const auto& q : quads)
+    for (const auto& tri : {std::array<int, 3>{q[0], q[1], q[2]}, {q[0], q[2], q[3]}}) {
+      std::array<float, 9> t;
+      for (int v = 0; v < 3; ++v)
+        for (int k = 0; k < 3; ++k) t[3 * v + k] = c[tri[v]][k];
+      out.push_back(t);
+    }
+  return out;
+}
+
+// The plate case of config/cases/plate_on_slider.yaml on a tiny bed, its plate meshed by
+// `stl` (file://), all in `dir`.
+fs::path plate_case(const fs::path& dir, const fs::path& stl) {
+  write_file(dir / "plate.urdf",
+             "<?xml version='1.0'?>\n<robot name='plate'>\n  <link name='world'/>\n"
+             "  <joint name='slider' type='prismatic'><parent link='world'/><child link='plate'/>"
+             "<origin xyz='0.02 0 0.01'/><axis xyz='0 0 1'/>"
+             "<limit lower='-0.05' upper='0.05' effort='0' velocity='0'/></joint>\n"
+             "  <link name='plate'><inertial><mass value='4'/><inertia ixx='2e-3' ixy='0' "
+             "ixz='0' iyy='2e-3' iyz='0' izz='4e-3'/></inertial>\n"
+             "    <collision><geometry><mesh filename='file://" +
+                 stl.string() + "'/></geometry></collision></link>\n</robot>\n");
+  write_file(dir / "case.yaml",
+             "urdf: plate.urdf\nduration: 0.004 s\nmbd:\n"
+             "  simulation: {time_step: 4e-4 s, gravity: [0, 0, -9.81]}\n"
+             "  stops: {stiffness: 0, damping: 0}\n  contact_bodies: [plate]\n"
+             "dem:\n  materials: " +
+                 kSource +
+                 "/config/cases/materials_beads.yaml\n"
+                 "  time_step: 4e-5 s\n  threads: 1\n  skin: 1 mm\n  domain_margin: 0.1 m\n"
+                 "  cache: " +
+                 (dir / "beds").string() +
+                 "\n"
+                 "  bed: {length: 0.04 m, width: 0.03 m, depth: 0.012 m, radius: 2.5 mm, "
+                 "radius_spread: 0.1,\n        material: beads, seed: 1, settle_time: 0.01 s, "
+                 "relax_time: 0 s, wall_height: 0.04 m}\n"
+                 "  bodies: [{link: plate, material: steel}]\n"
+                 "  output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 1}\n");
+  return dir / "case.yaml";
+}
+
+}  // namespace
+
+TEST(ProgramInputs, CheckConfigNamesTheFileAndTheKey) {
+  const fs::path dir = temp_dir();
+  fs::copy_file(kSource + "/config/materials.yaml", dir / "materials.yaml");
+  const std::string good = read_file(kSource + "/config/scenario_default.yaml");
+  const std::string prog = kBin + "/vp_check_config ";
+
+  write_file(dir / "good.yaml", good);
+  Result r = run(prog + (dir / "good.yaml").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  const fs::path bad = dir / "bad.yaml";
+  write_file(bad, "scenario:\n  forward_speed: [1.11\n");
+  r = run(prog + bad.string(), dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("error: " + bad.string() + ": not valid YAML: yaml-cpp: error at line", 0),
+            0u)
+      << r.err;
+  EXPECT_EQ(lines_of(r.err), 1) << r.err;
+
+  std::string unit = good;
+  unit.replace(unit.find("50 mm"), 5, "50 kg");
+  write_file(bad, unit);
+  r = run(prog + bad.string(), dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "error: " + bad.string() + ": key 'scenario.sowing_depth'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "kg")) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  r = run(prog + (dir / "none.yaml").string(), dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "none.yaml: cannot open the file (missing or unreadable)")) << r.err;
+  EXPECT_EQ(run(prog, dir).status, 2);
+  fs::remove_all(dir);
+}
+
+TEST(ProgramInputs, ResolveCaseNamesTheCaseFile) {
+  const fs::path dir = temp_dir();
+  const std::string prog = kBin + "/vp_resolve_case ";
+  const std::string root = " --package-root " + kSource;
+  const fs::path bad = dir / "bad_case.yaml";
+
+  // A misspelt case (relative to the current folder) lists the cases there.
+  fs::copy_file(kSource + "/config/cases/towed_wheel.yaml", dir / "my_case.yaml");
+  Result r = run("cd '" + dir.string() + "' && " + prog + "nowhere.yaml" + root, dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err,
+            "vp_resolve_case: case file nowhere.yaml does not exist; cases in .: my_case "
+            "(case:=NAME), or give case_file:=PATH\n");
+
+  write_file(bad, "urdf: package://virtual_planter/urdf/cases/towed_wheel.urdf\nmbd: {a: [1}\n");
+  r = run(prog + bad.string() + root, dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(
+      r.err.rfind(
+          "vp_resolve_case: " + bad.string() + ": not valid YAML: yaml-cpp: error at line 2", 0),
+      0u)
+      << r.err;
+  EXPECT_EQ(lines_of(r.err), 1) << r.err;
+  EXPECT_EQ(r.out, "");  // no robot description for the launch file
+
+  write_file(bad, "- urdf\n- mbd\n");
+  r = run(prog + bad.string() + root, dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "vp_resolve_case: " + bad.string() + ": the top level must be a map of keys\n");
+
+  r = run(prog + kSource + "/config/cases/towed_wheel.yaml --speed fast" + root, dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "towed_wheel.yaml: key 'mbd.drive.speed'")) << r.err;
+  EXPECT_TRUE(contains(r.err, "m/s")) << r.err;
+  EXPECT_EQ(r.out, "");
+  fs::remove_all(dir);
+}
+
+TEST(ProgramInputs, CoupleRefusesADamagedContactMesh) {
+  const fs::path dir = temp_dir();
+  const fs::path stl = dir / "plate.stl";
+  const fs::path c = plate_case(dir, stl);
+  const std::string prog =
+      kBin + "/vp_couple " + c.string() + " --package-root " + kSource + " --output ";
+
+  write_file(stl, binary_stl(plate_triangles()));
+  Result r = run(prog + (dir / "good").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "good" / "coupling.csv"));
+
+  const std::string whole = binary_stl(plate_triangles());
+  std::vector<std::array<float, 9>> nan_vertex = plate_triangles(), sliver = plate_triangles();
+  nan_vertex[4][7] = NAN;
+  sliver.push_back({0, 0, -0.005f, 0.01f, 0, -0.005f, 0.02f, 0, -0.005f});
+  const struct {
+    std::string name, bytes, says;
+  } cases[] = {
+      {"truncated", whole.substr(0, whole.size() - 20),
+       ": truncated binary STL: the header declares 12 triangles (684 bytes) but the file has "
+       "664 bytes"},
+      {"nan", binary_stl(nan_vertex), ": triangle 4 has a non-finite coordinate (vertex 2: "},
+      {"zero_area", binary_stl(sliver), ": degenerate triangle 12 (area 0 m^2"},
+  };
+  for (const auto& k : cases) {
+    write_file(stl, k.bytes);
+    const fs::path out = dir / k.name;
+    r = run(prog + out.string(), dir);
+    EXPECT_EQ(r.status, 1) << k.name << "\n" << r.out << r.err;
+    EXPECT_EQ(r.err.rfind("vp_couple: " + stl.string() + k.says, 0), 0u) << k.name << ": " << r.err;
+    EXPECT_EQ(lines_of(r.err), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out / "coupling.csv")) << k.name;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ProgramInputs, VirtualTestNamesTheCalibrationKey) {
+  const fs::path dir = temp_dir();
+  std::string config = read_file(kSource + "/config/calib/slip_test.yaml");
+  config.replace(config.find("../materials.yaml"), 17, kSource + "/config/materials.yaml");
+  const std::string prog = kBin + "/vp_virtual_test slip ";
+  const fs::path bad = dir / "slip.yaml";
+  const struct {
+    std::string from, to, says;
+  } cases[] = {
+      {"  gap: 2 mm", "  gap: 2 mm\n  tilt_speed: 8 deg/s",
+       ": key 'slip.tilt_speed' is not known here (misspelt or misplaced?)"},
+      {"radius: 4 mm", "radius: -4 mm",
+       ": key 'radius': value -4 mm is out of range; allowed (0, 0.1]"},
+      {"tilt_rate: 8 deg/s", "tilt_rate: 8 m/s", ": key 'slip.tilt_rate'"},
+  };
+  for (const auto& k : cases) {
+    std::string text = config;
+    text.replace(text.find(k.from), k.from.size(), k.to);
+    write_file(bad, text);
+    const fs::path out = dir / "out";
+    const Result r = run(prog + bad.string() + " --output " + out.string(), dir);
+    EXPECT_EQ(r.status, 1) << k.to << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("vp_virtual_test: " + bad.string() + k.says, 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(out / "result.json"));
+    EXPECT_FALSE(fs::exists(out / "curve.csv"));
+  }
+  fs::remove_all(dir);
+}
