@@ -8,7 +8,9 @@
 //    that is not a speed;
 //  - vp_couple: a contact body whose STL is truncated, has a NaN vertex or a zero-area
 //    triangle (no coupling.csv is written);
-//  - vp_virtual_test: a calibration file with an unknown key or a value out of range.
+//  - vp_virtual_test: a calibration file with an unknown key or a value out of range;
+//  - vp_report: a run folder whose coupling.csv has a cut-off row, a cell that is not a number
+//    or no fx column, or whose metrics.json is cut off (the output folder is not made).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -287,6 +289,59 @@ TEST(ProgramInputs, VirtualTestNamesTheCalibrationKey) {
     EXPECT_EQ(r.err.rfind("vp_virtual_test: " + bad.string() + k.says, 0), 0u) << r.err;
     EXPECT_FALSE(fs::exists(out / "result.json"));
     EXPECT_FALSE(fs::exists(out / "curve.csv"));
+  }
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// A metrics.json with every section vp_report reads (metrics_report.hpp), two seeds.
+std::string small_metrics_json() {
+  return R"({"speed": 1.11, "target_spacing": 0.24, "seeds_total": 2, "seeds_complete": 2,
+ "note": "test", "seeds": [], "furrow": [],
+ "displacements": [{"shape": "all", "cover": {"mean_abs": [0.001, 0.002, 0.003]},
+                    "compaction": {"mean_abs": [0.001, 0.001, 0.001]}}],
+ "final_spacing": {"mean": 0.24, "sd": 0.01, "cv": 4.2, "multiples": 0, "misses": 0,
+                   "quality_of_feed": 100, "precision": 4.2}}
+)";
+}
+
+}  // namespace
+
+TEST(ProgramInputs, ReportRefusesADamagedRunFolder) {
+  const fs::path dir = temp_dir(), run_dir = dir / "run", out = dir / "report";
+  fs::create_directories(run_dir);
+  const std::string header =
+      "step,time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
+  const std::string row1 = "0,0,share,0,0,0,1,0,0,0,0,0,0,0,0,0,-5,0,0,0,0,0\n";
+  const std::string row2 = "1,0.0003,share,0,0,0,1,0,0,0,0,0,0,0,0,0,-6,0,0,0,0,0\n";
+  const fs::path csv = run_dir / "coupling.csv", json = run_dir / "metrics.json";
+  const std::string prog = "/usr/bin/python3 " + kSource + "/scripts/vp_report " +
+                           run_dir.string() + " --output " + out.string();
+  const struct {
+    std::string csv, json, says;
+  } cases[] = {
+      {header + row1 + "1,0.0003,share,0,0", small_metrics_json(),
+       csv.string() + ":3: 5 cells, the header has 22 columns (a cut-off or damaged line)"},
+      {header + row1 + "1,0.0003,share,0,0,0,1,0,0,0,0,0,0,0,0,0,abc,0,0,0,0,0\n",
+       small_metrics_json(), csv.string() + ":3: column 'fx': 'abc' is not a finite number"},
+      {"step,time,body,x\n0,0,share,0\n", small_metrics_json(),
+       csv.string() + ": no column fx (columns: step,time,body,x)"},
+      {"", small_metrics_json(), csv.string() + ": empty file"},
+      {header + row1 + row2, small_metrics_json().substr(0, 60),
+       json.string() + ": not valid JSON ("},
+      {header + row1 + row2, "{\"speed\": 1.11}", json.string() + ": not a metrics report: no "},
+  };
+  for (const auto& k : cases) {
+    write_file(csv, k.csv);
+    write_file(json, k.json);
+    const Result r = run(prog, dir);
+    EXPECT_EQ(r.status, 1) << k.says << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("vp_report: " + k.says, 0), 0u) << r.err;
+    EXPECT_EQ(lines_of(r.err), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << k.says;
+    for (const auto& e : fs::directory_iterator(dir))
+      EXPECT_NE(e.path().filename().string().rfind(".vp_report_", 0), 0u) << e.path();
   }
   fs::remove_all(dir);
 }
