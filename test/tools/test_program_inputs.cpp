@@ -10,7 +10,9 @@
 //    triangle (no coupling.csv is written);
 //  - vp_virtual_test: a calibration file with an unknown key or a value out of range;
 //  - vp_report: a run folder whose coupling.csv has a cut-off row, a cell that is not a number
-//    or no fx column, or whose metrics.json is cut off (the output folder is not made).
+//    or no fx column, or whose metrics.json is cut off (the output folder is not made);
+//  - vp_sweep: a finished run whose metrics.json is damaged runs again instead of being read
+//    (vp_launch replaced by a stand-in that writes a run's outputs).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -343,5 +345,42 @@ TEST(ProgramInputs, ReportRefusesADamagedRunFolder) {
     for (const auto& e : fs::directory_iterator(dir))
       EXPECT_NE(e.path().filename().string().rfind(".vp_report_", 0), 0u) << e.path();
   }
+  fs::remove_all(dir);
+}
+
+TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
+  const fs::path dir = temp_dir(), bin = dir / "bin", out = dir / "sweep";
+  fs::create_directories(bin);
+  // Stands in for vp_launch: writes a run's metrics.json and summary.json into output:= and
+  // logs its call.
+  write_file(bin / "vp_launch",
+             "#!/bin/sh\nfor a in \"$@\"; do case $a in output:=*) o=${a#output:=};; esac; done\n"
+             "mkdir -p \"$o\"\ncat '" +
+                 (dir / "metrics.json").string() +
+                 "' > \"$o/metrics.json\"\necho '{}' > \"$o/summary.json\"\n"
+                 "echo \"$o\" >> '" +
+                 (dir / "calls.txt").string() + "'\necho \"run complete: outputs in $o\"\n");
+  fs::permissions(bin / "vp_launch", fs::perms::owner_all);
+  write_file(dir / "metrics.json", small_metrics_json());
+  for (const char* run : {"1.11_wedge", "1.11_spherical"}) {
+    fs::create_directories(out / run);
+    write_file(out / run / "summary.json", "{}\n");
+  }
+  write_file(out / "1.11_wedge" / "metrics.json", small_metrics_json());
+  write_file(out / "1.11_spherical" / "metrics.json", small_metrics_json().substr(0, 80));
+  const Result r =
+      run("PATH='" + bin.string() + "':$PATH MPLBACKEND=Agg /usr/bin/python3 " + kSource +
+              "/scripts/vp_sweep quick --speeds 1.11 --shapes "
+              "wedge,spherical --output " +
+              out.string(),
+          dir);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, (out / "1.11_wedge").string() + ": complete, skipped")) << r.out;
+  EXPECT_TRUE(contains(r.out, (out / "1.11_spherical").string() +
+                                  ": its metrics.json is unreadable (JSONDecodeError: "))
+      << r.out;
+  EXPECT_EQ(read_file(dir / "calls.txt"), (out / "1.11_spherical").string() + "\n");
+  const std::string comparison = read_file(out / "comparison.csv");
+  EXPECT_EQ(lines_of(comparison), 3) << comparison;  // the header and both runs
   fs::remove_all(dir);
 }
