@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 
@@ -90,6 +91,15 @@ DesignRunSummary run_design(const std::string& design_csv, const std::vector<Des
                                join(header) +
                                "' (another design or factor list); use another "
                                "results file");
+    // Rows are written whole with their end of line: a last line without one was cut off while
+    // it was written, and a number cut short would still parse (and the next row be glued on).
+    std::ifstream in(results_csv, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!text.empty() && text.back() != '\n')
+      throw std::runtime_error(
+          results_csv + ":" + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) +
+          ": the last row has no end of line (cut off while it was written?); delete that line "
+          "and run again to redo its row");
     const CsvTable previous = read_numeric_csv(results_csv, {"run", response});
     for (const auto& row : previous.rows)
       done.insert(std::lround(row[column_index(previous, "run")]));

@@ -1,10 +1,14 @@
 // Running a design row by row into a results file: actual levels, resuming after an
-// interruption, and a results file vp_doe can analyse (the fit recovers the known response).
+// interruption, a results file vp_doe can analyse (the fit recovers the known response), and
+// damaged design and results files refused by line.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <sstream>
 
 #include "virtual_planter/calib/csv_table.hpp"
 #include "virtual_planter/calib/design_runner.hpp"
@@ -94,3 +98,80 @@ TEST(DesignRunner, RejectsMalformedFactors) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+}  // namespace
+
+// A results file whose last row was cut off (the machine lost power while it was written) or
+// that has a response that is not a number is refused with its line and column, and nothing is
+// appended to it; a design file with a ragged row or an empty one is refused the same way
+// before any row runs.
+TEST(DesignRunner, DamagedDesignOrResultsFilesAreRefusedByLine) {
+  TempDir dir;
+  const std::string design = (dir.path / "pb.csv").string();
+  const std::string results = (dir.path / "results.csv").string();
+  vp::calib::write_design_csv(
+      design, vp::calib::central_composite(2, vp::calib::CcdType::kRotatable, 1), {});
+  const std::vector<DesignFactor> factors = {
+      vp::calib::parse_design_factor("X1=soil_steel.static_friction:0.2:0.8"),
+      vp::calib::parse_design_factor("X2=soil_steel.surface_energy:0.5:2")};
+  int calls = 0;
+  auto counted = [&](const std::vector<PairOverride>& levels) {
+    ++calls;
+    return response(levels);
+  };
+  vp::calib::run_design(design, factors, "y", results, counted);
+  std::stringstream whole;
+  whole << std::ifstream(results).rdbuf();
+  const std::string good = whole.str();
+  const int lines = int(std::count(good.begin(), good.end(), '\n'));
+
+  // Cut inside the last response: the number still parses, the missing end of line tells.
+  const std::string cut = good.substr(0, good.size() - 3);
+  std::ofstream(results, std::ios::trunc) << cut;
+  calls = 0;
+  std::string e = error_of([&] { vp::calib::run_design(design, factors, "y", results, counted); });
+  EXPECT_EQ(e, results + ":" + std::to_string(lines) +
+                   ": the last row has no end of line (cut off while it was written?); delete "
+                   "that line and run again to redo its row");
+  EXPECT_EQ(calls, 0);
+  std::stringstream after;
+  after << std::ifstream(results).rdbuf();
+  EXPECT_EQ(after.str(), cut);  // nothing appended
+  // Cut with its end of line gone and a cell short.
+  std::string ragged = good.substr(0, good.rfind(','));
+  ragged = ragged.substr(0, ragged.rfind(',')) + "\n";
+  std::ofstream(results, std::ios::trunc) << ragged;
+  e = error_of([&] { vp::calib::run_design(design, factors, "y", results, counted); });
+  EXPECT_NE(e.find(results + ":" + std::to_string(lines) + ": row has 5 cells"), std::string::npos)
+      << e;
+
+  std::string text = good;
+  text.replace(text.rfind(',') + 1, std::string::npos, "oops\n");
+  std::ofstream(results, std::ios::trunc) << text;
+  e = error_of([&] { vp::calib::run_design(design, factors, "y", results, counted); });
+  EXPECT_NE(e.find(":" + std::to_string(lines) + ": column 'y': non-numeric value 'oops'"),
+            std::string::npos)
+      << e;
+
+  fs::remove(results);
+  std::ofstream(design, std::ios::trunc) << "run,kind,X1,X2\n1,factorial,1\n";
+  e = error_of([&] { vp::calib::run_design(design, factors, "y", results, counted); });
+  EXPECT_NE(e.find(design + ":2: row has 3 cells but the header has 4 columns"), std::string::npos)
+      << e;
+  std::ofstream(design, std::ios::trunc) << "";
+  e = error_of([&] { vp::calib::run_design(design, factors, "y", results, counted); });
+  EXPECT_EQ(e, design + ": empty file (expected a header line)");
+  EXPECT_EQ(calls, 0);
+  EXPECT_FALSE(fs::exists(results));
+}

@@ -42,7 +42,8 @@ struct DesignRunSummary {
 
 // Throws std::runtime_error naming the file for a design without the factor columns or a run
 // column, a results file whose header differs from the one this run would write (another
-// design or factor list), and std::invalid_argument for a bad override.
+// design or factor list) or whose last row was cut off (no end of line) or does not read
+// (csv_table.hpp), and std::invalid_argument for a bad override.
 DesignRunSummary run_design(const std::string& design_csv, const std::vector<DesignFactor>& factors,
                             const std::string& response, const std::string& results_csv,
                             const RowRunner& runner, const RowProgress& progress = {});
