@@ -7,7 +7,8 @@
 //  - vp_resolve_case (the launch files' check): a case that is not YAML or not a map, a speed
 //    that is not a speed;
 //  - vp_couple: a contact body whose STL is truncated, has a NaN vertex or a zero-area
-//    triangle (no coupling.csv is written);
+//    triangle, a sphere collision or a mesh of another package (no coupling.csv is written);
+//    a bad --bed-seed;
 //  - vp_virtual_test: a calibration file with an unknown key or a value out of range;
 //  - vp_report: a run folder whose coupling.csv has a cut-off row, a cell that is not a number
 //    or no fx column, or whose metrics.json is cut off (the output folder is not made);
@@ -124,8 +125,9 @@ std::vector<std::array<float, 9>> plate_triangles() {
 }
 
 // The plate case of config/cases/plate_on_slider.yaml on a tiny bed, its plate meshed by
-// `stl` (file://), all in `dir`.
-fs::path plate_case(const fs::path& dir, const fs::path& stl) {
+// `stl` (file://), or of the collision `geometry` given, all in `dir`.
+fs::path plate_case(const fs::path& dir, const fs::path& stl, std::string geometry = "") {
+  if (geometry.empty()) geometry = "<mesh filename='file://" + stl.string() + "'/>";
   write_file(dir / "plate.urdf",
              "<?xml version='1.0'?>\n<robot name='plate'>\n  <link name='world'/>\n"
              "  <joint name='slider' type='prismatic'><parent link='world'/><child link='plate'/>"
@@ -133,8 +135,8 @@ fs::path plate_case(const fs::path& dir, const fs::path& stl) {
              "<limit lower='-0.05' upper='0.05' effort='0' velocity='0'/></joint>\n"
              "  <link name='plate'><inertial><mass value='4'/><inertia ixx='2e-3' ixy='0' "
              "ixz='0' iyy='2e-3' iyz='0' izz='4e-3'/></inertial>\n"
-             "    <collision><geometry><mesh filename='file://" +
-                 stl.string() + "'/></geometry></collision></link>\n</robot>\n");
+             "    <collision><geometry>" +
+                 geometry + "</geometry></collision></link>\n</robot>\n");
   write_file(dir / "case.yaml",
              "urdf: plate.urdf\nduration: 0.004 s\nmbd:\n"
              "  simulation: {time_step: 4e-4 s, gravity: [0, 0, -9.81]}\n"
@@ -263,6 +265,29 @@ TEST(ProgramInputs, CoupleRefusesADamagedContactMesh) {
     EXPECT_EQ(lines_of(r.err), 1) << r.err;
     EXPECT_FALSE(fs::exists(out / "coupling.csv")) << k.name;
   }
+  // Collision geometry the DEM cannot mesh, a mesh of another package.
+  const struct {
+    std::string geometry, says;
+  } shapes[] = {
+      {"<sphere radius='0.04'/>",
+       "vp_couple: link 'plate': sphere collision geometry is not supported by the DEM walls; "
+       "give a mesh, box or cylinder"},
+      {"<mesh filename='package://other_pkg/plate.stl'/>", "package://other_pkg/plate.stl"},
+  };
+  for (const auto& k : shapes) {
+    const fs::path other = plate_case(dir, stl, k.geometry), out = dir / "shape";
+    r = run(kBin + "/vp_couple " + other.string() + " --package-root " + kSource + " --output " +
+                out.string(),
+            dir);
+    EXPECT_EQ(r.status, 1) << k.geometry << "\n" << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, k.says)) << r.err;
+    EXPECT_EQ(lines_of(r.err), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out / "coupling.csv")) << k.geometry;
+  }
+  r = run(kBin + "/vp_couple " + c.string() + " --bed-seed -3", dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "--bed-seed -3: a whole number in [0, 999999999]")) << r.err;
+  EXPECT_EQ(run(kBin + "/vp_couple", dir).status, 2);
   fs::remove_all(dir);
 }
 
