@@ -13,7 +13,8 @@
 //  - vp_report: a run folder whose coupling.csv has a cut-off row, a cell that is not a number
 //    or no fx column, or whose metrics.json is cut off (the output folder is not made);
 //  - vp_sweep: a finished run whose metrics.json is damaged runs again instead of being read
-//    (vp_launch replaced by a stand-in that writes a run's outputs).
+//    (vp_launch replaced by a stand-in that writes a run's outputs);
+//  - every program: a wrong command line is exit 2 with the usage.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -407,5 +408,31 @@ TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
   EXPECT_EQ(read_file(dir / "calls.txt"), (out / "1.11_spherical").string() + "\n");
   const std::string comparison = read_file(out / "comparison.csv");
   EXPECT_EQ(lines_of(comparison), 3) << comparison;  // the header and both runs
+  fs::remove_all(dir);
+}
+
+// Command lines: a wrong option or argument is exit 2 with the usage, before anything runs.
+TEST(ProgramInputs, BadCommandLinesExitTwo) {
+  const fs::path dir = temp_dir();
+  const std::string py = "/usr/bin/python3 " + kSource + "/scripts/";
+  const struct {
+    std::string command, says;
+  } cases[] = {
+      {kBin + "/vp_virtual_test shear " + kSource + "/config/calib/slip_test.yaml",
+       "vp_virtual_test: unknown test 'shear'; allowed: slip, repose, probe"},
+      {kBin + "/vp_make_bed", "usage: vp_make_bed SCENARIO.yaml"},
+      {kBin + "/vp_check_config a.yaml b.yaml", "usage: vp_check_config SCENARIO.yaml"},
+      {kBin + "/vp_resolve_case " + kSource + "/config/cases/towed_wheel.yaml",
+       "usage: vp_resolve_case CASE.yaml --package-root DIR"},
+      {py + "vp_sweep quick --speeds fast --shapes wedge",
+       "vp_sweep: --speeds takes numbers (m/s)"},
+      {py + "vp_sweep quick --speeds 1.11", "vp_sweep: --speeds and --shapes are required"},
+      {py + "vp_report " + dir.string() + " --out x", "vp_report: unknown arguments --out x"},
+  };
+  for (const auto& k : cases) {
+    const Result r = run(k.command, dir);
+    EXPECT_EQ(r.status, 2) << k.command << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, k.says)) << k.command << "\n" << r.err;
+  }
   fs::remove_all(dir);
 }
