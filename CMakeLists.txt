@@ -160,7 +160,8 @@ add_library(vp_coupling
   src/coupling/coupled_case.cpp
   src/coupling/coupled_run.cpp
   src/coupling/dem_side.cpp
-  src/coupling/mbd_side.cpp)
+  src/coupling/mbd_side.cpp
+  src/coupling/run_checkpoint.cpp)
 target_link_libraries(vp_coupling PUBLIC vp_sowing vp_metrics)
 # What inputs/versions.txt names (coupled_run.hpp): the package version and the source commit
 # when the build was configured.
@@ -311,6 +312,7 @@ if(CATKIN_ENABLE_TESTING OR VP_CORE_ONLY)
   add_dependencies(test_program_inputs vp_check_config vp_resolve_case vp_couple vp_virtual_test)
   vp_gtest(test_coupling test/coupling/test_coupling.cpp vp_coupling)
   vp_gtest(test_stream test/coupling/test_stream.cpp vp_coupling)
+  vp_gtest(test_run_checkpoint test/coupling/test_run_checkpoint.cpp vp_coupling)
   vp_gtest(test_layering test/test_layering.cpp)
 endif()
 if(VP_FUZZ)

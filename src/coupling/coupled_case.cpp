@@ -177,6 +177,9 @@ CoupledCase load_case(const ConfigNode& root, const std::string& package_root,
   }
   if (root.has("duration"))  // beside travel too: the launch's duration:= wins
     c.duration = root.get_quantity("duration", Dimension::kTime, Range::left_open(0.0, 1000.0));
+  if (root.has("checkpoint_interval"))
+    c.checkpoint_interval =
+        root.get_quantity("checkpoint_interval", Dimension::kTime, Range::left_open(0.0, 1000.0));
   c.dem = load_dem(root.child("dem"), package_root, base_dir);
   if (root.has("metrics")) c.metrics = metrics::load_metrics_settings(root.child("metrics"));
   c.dem.requested_time_step = c.dem.time_step;

@@ -15,6 +15,39 @@ namespace fs = std::filesystem;
 
 namespace vp::coupling {
 
+namespace {
+
+// A record's stream: a new file, or (resume_at >= 0) the file cut to its first resume_at bytes
+// (what a checkpoint saw) and continued after them.
+std::ofstream open_record(const std::string& path, std::int64_t resume_at,
+                          const std::string& what) {
+  if (resume_at < 0) {
+    std::ofstream out(path, std::ios::trunc);
+    if (!out) throw CouplingError(path + ": cannot write the " + what);
+    return out;
+  }
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size < std::uintmax_t(resume_at))
+    throw CouplingError(path + ": the " + what + " to resume is " +
+                        (ec ? "missing"
+                            : "shorter than its checkpoint says (" + std::to_string(size) + " < " +
+                                  std::to_string(resume_at) + " bytes)"));
+  fs::resize_file(path, std::uintmax_t(resume_at), ec);
+  std::ofstream out(path, std::ios::app);
+  if (ec || !out) throw CouplingError(path + ": cannot continue the " + what);
+  return out;
+}
+
+std::int64_t record_bytes(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw CouplingError(path + ": cannot read the size of the record: " + ec.message());
+  return std::int64_t(size);
+}
+
+}  // namespace
+
 void run_in_process(MbdSide& mbd, DemSide& dem, const StepCallback& on_step) {
   while (!mbd.done()) {
     const StepStates s = mbd.states();
@@ -25,12 +58,12 @@ void run_in_process(MbdSide& mbd, DemSide& dem, const StepCallback& on_step) {
 }
 
 RunProgress run_progress(double sim_time, double end_time, double wall_seconds,
-                         std::int64_t particle_steps) {
+                         std::int64_t particle_steps, double start_time) {
   RunProgress p;
   p.sim_time = sim_time;
   p.end_time = end_time;
   p.fraction = end_time > 0 ? sim_time / end_time : 1.0;
-  p.real_time_factor = wall_seconds > 0 ? sim_time / wall_seconds : 0.0;
+  p.real_time_factor = wall_seconds > 0 ? (sim_time - start_time) / wall_seconds : 0.0;
   p.particle_steps_per_s = wall_seconds > 0 ? double(particle_steps) / wall_seconds : 0.0;
   p.eta = p.real_time_factor > 0 ? std::max(0.0, end_time - sim_time) / p.real_time_factor : 0.0;
   return p;
@@ -51,9 +84,13 @@ std::string progress_line(double sim_time, double end_time, double wall_seconds,
   return progress_line(run_progress(sim_time, end_time, wall_seconds, particle_steps));
 }
 
-SeedRecord::SeedRecord(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw CouplingError(path + ": cannot write the seed record");
-  out_ << "time,seed,shape,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n";
+SeedRecord::SeedRecord(const std::string& path, std::int64_t resume_at)
+    : path_(path), out_(open_record(path, resume_at, "seed record")) {
+  if (resume_at < 0) out_ << "time,seed,shape,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n";
+}
+
+std::int64_t SeedRecord::bytes() const {
+  return record_bytes(path_);
 }
 
 void SeedRecord::write(double time, const std::vector<SeedSnapshot>& seeds) {
@@ -145,9 +182,14 @@ bool due_at(double t0, double t1, double rate) {
   return std::floor(t1 * rate) > std::floor(t0 * rate);
 }
 
-CouplingRecord::CouplingRecord(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw CouplingError(path + ": cannot write the coupling record");
-  out_ << "step,time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
+CouplingRecord::CouplingRecord(const std::string& path, std::int64_t resume_at)
+    : path_(path), out_(open_record(path, resume_at, "coupling record")) {
+  if (resume_at < 0)
+    out_ << "step,time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
+}
+
+std::int64_t CouplingRecord::bytes() const {
+  return record_bytes(path_);
 }
 
 void CouplingRecord::write(const StepStates& s, const StepWrenches& w) {
@@ -182,8 +224,11 @@ void CouplingRecord::write(const StepStates& s, const StepWrenches& w) {
   if (!out_) throw CouplingError(path_ + ": writing the coupling record failed");
 }
 
-JointRecord::JointRecord(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw CouplingError(path + ": cannot write the joint record");
+JointRecord::JointRecord(const std::string& path, std::int64_t resume_at)
+    : path_(path), out_(open_record(path, resume_at, "joint record")), header_(resume_at > 0) {}
+
+std::int64_t JointRecord::bytes() const {
+  return record_bytes(path_);
 }
 
 void JointRecord::write(std::int64_t step, const mbd::Multibody& mb) {

@@ -340,4 +340,92 @@ std::vector<Eigen::Vector3f> DemSide::soil_cloud(int stride) const {
   return out;
 }
 
+void DemSide::save(dem::BinaryWriter& w) const {
+  sim_.write_state(w);
+  w.put<std::uint64_t>(seeds_.size());
+  for (const Seed& seed : seeds_) {
+    w.put(seed.id);
+    w.put_string(seed.shape);
+    w.put<std::int32_t>(seed.clump);
+  }
+  w.put<std::uint64_t>(gone_seed_.size());
+  for (const auto& g : gone_seed_) {
+    w.put<std::uint8_t>(g.has_value());
+    if (!g) continue;
+    w.put(g->id);
+    w.put_string(g->shape);
+    w.put(g->position);
+    w.put(g->orientation);
+    w.put(g->linear_velocity);
+    w.put(g->angular_velocity);
+  }
+  for (std::int64_t v : {next_step_, dem_steps_, particle_steps_, awake_particle_steps_,
+                         std::int64_t(next_pending_)})
+    w.put(v);
+  for (double v : {next_time_, in_to_, woken_to_, out_to_, wall_}) w.put(v);
+  w.put_vector(gone_soil_);
+  w.put_vector(gone_soil_radius_);
+  w.put_vector(activity_);
+}
+
+void DemSide::restore(dem::BinaryReader& r) {
+  dem::Simulation sim = dem::Simulation::read_state(r);
+  if (sim.bodies().size() != sim_.bodies().size() || sim.time_step() != sim_.time_step())
+    r.fail("the DEM state does not fit the case (other contact bodies or another time step)");
+  std::vector<Seed> seeds;
+  const auto count = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < count; ++k) {
+    Seed seed;
+    seed.id = r.get<std::int64_t>();
+    seed.shape = r.get_string();
+    seed.clump = r.get<std::int32_t>();
+    if (seed.clump < 0 || std::size_t(seed.clump) >= sim.clumps().position.size())
+      r.fail("seed " + std::to_string(seed.id) + " has no clump in the DEM state");
+    seeds.push_back(std::move(seed));
+  }
+  const auto gone_count = r.get<std::uint64_t>();
+  if (gone_count > sim.clumps().position.size()) r.fail("more gone seeds than clumps");
+  std::vector<std::optional<SeedSnapshot>> gone(gone_count);
+  for (auto& g : gone) {
+    if (r.get<std::uint8_t>() == 0) continue;
+    SeedSnapshot snap;
+    snap.id = r.get<std::int64_t>();
+    snap.shape = r.get_string();
+    snap.position = r.get<Eigen::Vector3d>();
+    snap.orientation = r.get<Eigen::Quaterniond>();
+    snap.linear_velocity = r.get<Eigen::Vector3d>();
+    snap.angular_velocity = r.get<Eigen::Vector3d>();
+    g = std::move(snap);
+  }
+  std::int64_t counts[5];
+  for (std::int64_t& v : counts) v = r.get<std::int64_t>();
+  double at[5];
+  for (double& v : at) v = r.get<double>();
+  std::vector<Eigen::Vector3f> gone_soil = r.get_vector<Eigen::Vector3f>();
+  std::vector<double> gone_soil_radius = r.get_vector<double>();
+  std::vector<Activity> activity = r.get_vector<Activity>();
+  if (counts[4] < 0 || std::size_t(counts[4]) > pending_.size() ||
+      gone_soil.size() != gone_soil_radius.size())
+    r.fail("the streaming state does not fit the case's bed");
+  for (const Seed& seed : seeds)
+    if (std::size_t(seed.clump) >= gone.size())
+      r.fail("seed " + std::to_string(seed.id) + " beyond the gone-seed table");
+  sim_ = std::move(sim);
+  seeds_ = std::move(seeds);
+  gone_seed_ = std::move(gone);
+  next_step_ = counts[0];
+  dem_steps_ = counts[1];
+  particle_steps_ = counts[2];
+  awake_particle_steps_ = counts[3];
+  next_pending_ = std::size_t(counts[4]);
+  next_time_ = at[0];
+  in_to_ = at[1];
+  woken_to_ = at[2];
+  out_to_ = at[3];
+  wall_ = at[4];
+  gone_soil_ = std::move(gone_soil);
+  gone_soil_radius_ = std::move(gone_soil_radius);
+  activity_ = std::move(activity);
+}
+
 }  // namespace vp::coupling

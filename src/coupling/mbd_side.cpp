@@ -5,6 +5,32 @@
 
 namespace vp::coupling {
 
+namespace {
+
+void put_release(dem::BinaryWriter& w, const SeedReleaseData& r) {
+  w.put(r.time);
+  w.put(r.seed);
+  w.put_string(r.shape);
+  w.put(r.position);
+  w.put(r.orientation);
+  w.put(r.linear_velocity);
+  w.put(r.angular_velocity);
+}
+
+SeedReleaseData get_release(dem::BinaryReader& r) {
+  SeedReleaseData d;
+  d.time = r.get<double>();
+  d.seed = r.get<std::int64_t>();
+  d.shape = r.get_string();
+  d.position = r.get<Eigen::Vector3d>();
+  d.orientation = r.get<Eigen::Quaterniond>();
+  d.linear_velocity = r.get<Eigen::Vector3d>();
+  d.angular_velocity = r.get<Eigen::Vector3d>();
+  return d;
+}
+
+}  // namespace
+
 MbdSide::MbdSide(const CoupledCase& c, const std::string& urdf_xml, const std::string& origin,
                  const std::string& mesh_root)
     : multibody_(urdf_xml, origin, mesh_root, c.mbd.settings),
@@ -89,6 +115,42 @@ void MbdSide::apply(const StepWrenches& w) {
   multibody_.step();
   ++step_;
   if (meter_) advance_meter();
+}
+
+void MbdSide::save(dem::BinaryWriter& w) const {
+  const mbd::Multibody::State m = multibody_.state();
+  w.put(step_);
+  w.put(m.time);
+  w.put_vector(m.q);
+  w.put_vector(m.qd);
+  w.put_vector(m.effort);
+  w.put_vector(m.loop_impulse);
+  w.put<std::uint8_t>(meter_.has_value());
+  if (meter_) w.put(meter_->state());
+  w.put<std::uint64_t>(pending_.size());
+  for (const SeedReleaseData& r : pending_) put_release(w, r);
+}
+
+void MbdSide::restore(dem::BinaryReader& r) {
+  const auto step = r.get<std::int64_t>();
+  mbd::Multibody::State m;
+  m.time = r.get<double>();
+  m.q = r.get_vector<double>();
+  m.qd = r.get_vector<double>();
+  m.effort = r.get_vector<double>();
+  m.loop_impulse = r.get_vector<double>();
+  if ((r.get<std::uint8_t>() != 0) != meter_.has_value())
+    r.fail("the seed meter of the checkpoint does not match the case's");
+  std::optional<mbd::SeedMeter::State> meter;
+  if (meter_) meter = r.get<mbd::SeedMeter::State>();
+  std::vector<SeedReleaseData> pending;
+  const auto releases = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < releases; ++k) pending.push_back(get_release(r));
+  if (step < 0 || step > steps_) r.fail("step " + std::to_string(step) + " is not of this run");
+  multibody_.set_state(m);
+  if (meter_) meter_->set_state(*meter);
+  pending_ = std::move(pending);
+  step_ = step;
 }
 
 }  // namespace vp::coupling

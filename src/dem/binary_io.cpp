@@ -1,6 +1,10 @@
 #include "virtual_planter/dem/binary_io.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +13,15 @@ namespace vp::dem {
 namespace {
 
 constexpr std::size_t kHeader = 8 + 4 + 4 + 8;
+
+// fsync(2) of a file or folder: its data (a folder: its entries) on the disk. False on failure.
+bool sync_path(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
 
 }  // namespace
 
@@ -40,10 +53,18 @@ void BinaryWriter::save(const std::string& path, const char (&magic)[9],
       throw DemError(path + ": writing failed (disk full?)");
     }
   }
+  // On the disk before the rename, and the rename itself after it: a crash or power cut at any
+  // moment leaves either the previous file or the whole new one under `path`.
+  if (!sync_path(tmp)) {
+    std::remove(tmp.c_str());
+    throw DemError(path + ": cannot flush the file to the disk");
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     throw DemError(path + ": cannot replace the file");
   }
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  sync_path(dir.empty() ? std::string(".") : dir.string());
 }
 
 BinaryReader::BinaryReader(const std::string& path, const char (&magic)[9], std::uint32_t version,

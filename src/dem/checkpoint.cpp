@@ -80,6 +80,18 @@ MaterialTable get_materials(BinaryReader& r) {
 
 void Simulation::save_checkpoint(const std::string& path) const {
   BinaryWriter w;
+  write_state(w);
+  w.save(path, kMagic, kVersion);
+}
+
+Simulation Simulation::load_checkpoint(const std::string& path) {
+  BinaryReader r(path, kMagic, kVersion, "checkpoint");
+  Simulation sim = read_state(r);
+  r.finish();
+  return sim;
+}
+
+void Simulation::write_state(BinaryWriter& w) const {
   put_settings(w, settings_);
   put_materials(w, materials_);
   const ParticleStore& p = particles_;
@@ -162,11 +174,9 @@ void Simulation::save_checkpoint(const std::string& path) const {
   w.put<std::uint8_t>(parallel_);
   w.put<std::uint8_t>(needs_build_);
   w.put<std::uint8_t>(forces_valid_);
-  w.save(path, kMagic, kVersion);
 }
 
-Simulation Simulation::load_checkpoint(const std::string& path) {
-  BinaryReader r(path, kMagic, kVersion, "checkpoint");
+Simulation Simulation::read_state(BinaryReader& r) {
   const SimulationSettings settings = get_settings(r);
   const MaterialTable materials = get_materials(r);
   Simulation sim(materials, settings);
@@ -254,7 +264,6 @@ Simulation Simulation::load_checkpoint(const std::string& path) {
   sim.parallel_ = r.get<std::uint8_t>() != 0;
   sim.needs_build_ = r.get<std::uint8_t>() != 0;
   sim.forces_valid_ = r.get<std::uint8_t>() != 0;
-  r.finish();
   // Sizes that must agree, so a consistent-looking but wrong file cannot index out of range.
   const std::size_t n = p.position.size();
   for (std::size_t len :

@@ -790,4 +790,51 @@ void Multibody::set_joint_velocity(const std::string& joint, double qdot) {
   impl_->update_kinematics();
 }
 
+Multibody::State Multibody::state() const {
+  const Impl& m = *impl_;
+  State s;
+  s.time = m.time;
+  for (std::size_t i = 1; i < m.links.size(); ++i) {
+    if (m.links[i].dof < 0) continue;
+    s.q.push_back(m.body->getJointPos(int(i) - 1));
+    s.qd.push_back(m.body->getJointVel(int(i) - 1));
+  }
+  s.effort = m.effort;
+  for (const LoopTerm& l : m.loops)
+    s.loop_impulse.insert(s.loop_impulse.end(), l.impulse.data(), l.impulse.data() + 5);
+  return s;
+}
+
+void Multibody::set_state(const State& s) {
+  Impl& m = *impl_;
+  std::size_t movable = 0;
+  for (std::size_t i = 1; i < m.links.size(); ++i) movable += m.links[i].dof >= 0;
+  const std::string where = m.origin + ": multibody state: ";
+  if (s.q.size() != movable || s.qd.size() != movable || s.effort.size() != m.effort.size() ||
+      s.loop_impulse.size() != 5 * m.loops.size())
+    throw MbdError(where + "sizes do not match the robot description (" + std::to_string(movable) +
+                   " movable joints, " + std::to_string(m.effort.size()) + " links, " +
+                   std::to_string(m.loops.size()) + " loop joints)");
+  auto finite = [](const std::vector<double>& v) {
+    for (double x : v)
+      if (!std::isfinite(x)) return false;
+    return true;
+  };
+  if (!std::isfinite(s.time) || !finite(s.q) || !finite(s.qd) || !finite(s.effort) ||
+      !finite(s.loop_impulse))
+    throw MbdError(where + "non-finite value");
+  m.time = s.time;
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < m.links.size(); ++i) {
+    if (m.links[i].dof < 0) continue;
+    m.body->setJointPos(int(i) - 1, s.q[k]);
+    m.body->setJointVel(int(i) - 1, s.qd[k]);
+    ++k;
+  }
+  m.effort = s.effort;
+  for (std::size_t l = 0; l < m.loops.size(); ++l)
+    for (int r = 0; r < 5; ++r) m.loops[l].impulse[r] = s.loop_impulse[5 * l + std::size_t(r)];
+  m.update_kinematics();
+}
+
 }  // namespace vp::mbd

@@ -48,4 +48,12 @@ std::vector<SeedRelease> SeedMeter::advance(double t, double dt, double v0, doub
   return out;
 }
 
+void SeedMeter::set_state(const State& s) {
+  if (!std::isfinite(s.angle) || !std::isfinite(s.next) || s.released < 0)
+    throw MbdError("seed meter: state with a non-finite angle or a negative release count");
+  angle_ = s.angle;
+  next_ = s.next;
+  released_ = s.released;
+}
+
 }  // namespace vp::mbd

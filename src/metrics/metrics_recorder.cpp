@@ -1,6 +1,8 @@
 #include "virtual_planter/metrics/metrics_recorder.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace vp::metrics {
 
@@ -48,6 +50,15 @@ std::vector<FurrowProfile> MetricsRecorder::add_cloud(double time, double furrow
 
 MetricsReport MetricsRecorder::report() const {
   return make_report(tracker_.seeds(), speed_, target_, furrow_);
+}
+
+void MetricsRecorder::set_state(const State& s) {
+  if (s.done.size() != done_.size())
+    throw std::invalid_argument("metrics state of " + std::to_string(s.done.size()) +
+                                " furrow stations; the case has " + std::to_string(done_.size()));
+  tracker_.set_state(s.tracker);
+  furrow_ = s.furrow;
+  done_ = s.done;
 }
 
 }  // namespace vp::metrics

@@ -1,4 +1,4 @@
-// vp_couple CASE.yaml [--output DIR] [--package-root DIR] [--plain] [--bed-seed N]
+// vp_couple CASE.yaml [--output DIR] [--package-root DIR] [--plain] [--bed-seed N] [--resume]
 // Runs a coupled DEM-MBD case in one process (coupled_run.hpp), the same problem the ROS nodes
 // run over topics: the DEM time step at start (coupled_case.hpp), progress on the console, the
 // lost particles of the bed making and of the run at the end (lost_particles.hpp),
@@ -9,7 +9,11 @@
 // seed's trajectory at dem.output.seed_state_rate, coupled_run.hpp), DIR/summary.json and
 // DIR/inputs/. --plain runs the case without its cost control (dem.sleep and dem.stream: the whole
 // bed, every particle awake), --bed-seed the bed of another random seed (dem.bed.seed), both for
-// comparisons (scripts/compare_cost_control.py). Exit 1 with the error for bad input.
+// comparisons (scripts/compare_cost_control.py). With the case's checkpoint_interval it writes
+// DIR/checkpoints/run_<n>.ckp (run_checkpoint.hpp: the whole state and the records' sizes);
+// --resume continues from the newest one with the same inputs (the records cut to what the
+// checkpoint saw), ending with the same files as an uninterrupted run. Exit 1 with the error
+// for bad input (and for --resume without a checkpoint of the same inputs).
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +22,7 @@
 
 #include "virtual_planter/config/text_file.hpp"
 #include "virtual_planter/coupling/coupled_run.hpp"
+#include "virtual_planter/coupling/run_checkpoint.hpp"
 #include "virtual_planter/dem/lost_particles.hpp"
 #include "virtual_planter/metrics/metrics_recorder.hpp"
 
@@ -25,9 +30,10 @@ namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
   const std::string usage =
-      "usage: vp_couple CASE.yaml [--output DIR] [--package-root DIR] [--plain] [--bed-seed N]\n";
+      "usage: vp_couple CASE.yaml [--output DIR] [--package-root DIR] [--plain] [--bed-seed N] "
+      "[--resume]\n";
   std::string case_path, output = "output/couple", root = VP_PACKAGE_ROOT, bed_seed;
-  bool plain = false;
+  bool plain = false, resume = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--output" && k + 1 < argc) {
@@ -36,6 +42,8 @@ int main(int argc, char** argv) {
       root = argv[++k];
     } else if (a == "--plain") {
       plain = true;
+    } else if (a == "--resume") {
+      resume = true;
     } else if (a == "--bed-seed" && k + 1 < argc) {
       bed_seed = argv[++k];
     } else if (case_path.empty() && a.rfind("--", 0) != 0) {
@@ -63,28 +71,46 @@ int main(int argc, char** argv) {
     }
     std::cout << vp::coupling::time_step_line(c) << "\n";
     const std::string urdf = vp::config::read_text_file(c.urdf_file);
-    vp::coupling::save_inputs(output, vp::config::read_text_file(case_path), urdf, c);
-    {  // what the case file does not say
-      std::ofstream options(fs::path(output) / "inputs" / "vp_couple_options.txt");
-      options << (plain ? "--plain\n" : "")
-              << (bed_seed.empty() ? "" : "--bed-seed " + bed_seed + "\n");
-    }
+    const std::string case_text = vp::config::read_text_file(case_path);
+    // What the case file does not say.
+    const std::string options =
+        (plain ? "--plain\n" : "") + (bed_seed.empty() ? "" : "--bed-seed " + bed_seed + "\n");
+    const vp::coupling::CheckpointStore store(output, {"run"},
+                                              vp::coupling::run_key(case_text + options, urdf));
+    std::optional<vp::dem::BinaryReader> checkpoint;
+    std::int64_t resume_step = 0;
+    if (resume) checkpoint.emplace(store.read_latest("run", &resume_step));
+    vp::coupling::save_inputs(output, case_text, urdf, c);
+    std::ofstream(fs::path(output) / "inputs" / "vp_couple_options.txt") << options;
     vp::coupling::MbdSide mbd(c, urdf, c.urdf_file, root);
     vp::coupling::DemSide dem(c, vp::mbd::collision_shapes(urdf, c.urdf_file, root),
                               [&](const std::string& line) { std::cout << "  " << line << "\n"; });
-    vp::coupling::CouplingRecord record((fs::path(output) / "coupling.csv").string());
-    vp::coupling::JointRecord joints((fs::path(output) / "joints.csv").string());
-    std::optional<vp::coupling::SeedRecord> seeds;
-    if (!c.dem.seeds_file.empty()) seeds.emplace((fs::path(output) / "seeds.csv").string());
     // The seed metrics as metrics_node computes them, the parts' x from the multibody.
     std::optional<vp::metrics::MetricsRecorder> metrics;
-    if (seeds && c.mbd.seed_meter)
+    if (!c.dem.seeds_file.empty() && c.mbd.seed_meter)
       metrics.emplace(c.metrics, c.mbd.settings.drive->speed, c.mbd.seed_meter->spacing,
                       c.dem.bed.size.mean_radius, c.dem.bed.width, c.dem.cloud_stride);
+    std::int64_t kept[3] = {-1, -1, -1};  // bytes of coupling.csv, joints.csv, seeds.csv to keep
+    if (checkpoint) {
+      mbd.restore(*checkpoint);
+      dem.restore(*checkpoint);
+      for (std::int64_t& k : kept) k = checkpoint->get<std::int64_t>();
+      if (metrics) metrics->set_state(vp::coupling::read_metrics_state(*checkpoint));
+      checkpoint->finish();
+      std::cout << "resuming from " << store.path("run", resume_step)
+                << " at t = " << mbd.multibody().time() << " s (step " << resume_step << " of "
+                << mbd.step_count() << ")" << std::endl;
+    }
+    vp::coupling::CouplingRecord record((fs::path(output) / "coupling.csv").string(), kept[0]);
+    vp::coupling::JointRecord joints((fs::path(output) / "joints.csv").string(), kept[1]);
+    std::optional<vp::coupling::SeedRecord> seeds;
+    if (!c.dem.seeds_file.empty())
+      seeds.emplace((fs::path(output) / "seeds.csv").string(), kept[2]);
     auto x_of = [&](const std::string& link) {
       return mbd.multibody().link_state(mbd.multibody().link_index(link)).position.x();
     };
-    const double t_start = elapsed();
+    const double t_start = elapsed(), sim_start = mbd.multibody().time();
+    const std::int64_t steps_start = dem.particle_steps();
     double last = t_start;
     vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto& w) {
       record.write(s, w);
@@ -105,11 +131,22 @@ int main(int argc, char** argv) {
       }
       if (c.dem.surface_rate > 0 && vp::coupling::due_at(s.time, w.end_time, c.dem.surface_rate))
         vp::coupling::write_surface(output, dem, c.dem.surface_cell);
+      if (vp::coupling::checkpoint_due(c, s.step + 1)) {
+        vp::dem::BinaryWriter out = store.writer();
+        mbd.save(out);
+        dem.save(out);
+        out.put(record.bytes());
+        out.put(joints.bytes());
+        out.put(seeds ? seeds->bytes() : std::int64_t(-1));
+        if (metrics) vp::coupling::write_metrics_state(out, metrics->state());
+        store.write("run", s.step + 1, out);
+      }
       const double now = elapsed();
       if (now - last >= 2.0 || mbd.done()) {
         last = now;
-        std::cout << vp::coupling::progress_line(w.end_time, c.duration, now - t_start,
-                                                 dem.particle_steps())
+        std::cout << vp::coupling::progress_line(
+                         vp::coupling::run_progress(w.end_time, c.duration, now - t_start,
+                                                    dem.particle_steps() - steps_start, sim_start))
                   << std::endl;
       }
     });

@@ -8,6 +8,9 @@
 //                                           # run lasts travel / mbd.drive.speed, so a speed
 //                                           # override (speed:=) keeps the distance; a
 //                                           # duration beside it (duration:=) wins
+//   checkpoint_interval: 0.5 s              # optional, (0, 1000] s of sim time: the run
+//                                           # checkpoints at every whole multiple of it, so
+//                                           # that it can be resumed (run_checkpoint.hpp)
 //   mbd:                                    # multibody_settings.hpp sections, and:
 //     simulation: {time_step: 5e-4 s, gravity: [0, 0, -9.81]}
 //     stops: {stiffness: 0, damping: 0}
@@ -152,7 +155,8 @@ struct DemCase {
 
 struct CoupledCase {
   std::string urdf_file;
-  double duration = 0.0;  // s
+  double duration = 0.0;             // s
+  double checkpoint_interval = 0.0;  // s of sim time; 0: no checkpoints
   MbdCase mbd;
   DemCase dem;
   metrics::MetricsSettings metrics;  // defaults when the case has no `metrics` section

@@ -19,9 +19,10 @@ using StepCallback = std::function<void(const StepStates&, const StepWrenches&)>
 // For every step k: states of step k -> DEM advance -> MBD apply; then on_step(states, wrenches).
 void run_in_process(MbdSide& mbd, DemSide& dem, const StepCallback& on_step = {});
 
-// Where a run stands, from wall_seconds and particle_steps since its start:
-//   real-time factor = sim_time / wall_seconds, rate = particle_steps / wall_seconds,
-//   ETA = (end_time - sim_time) / real-time factor (s of wall time).
+// Where a run stands, from wall_seconds and particle_steps since it started at sim time
+// start_time (a resumed run: its checkpoint's time):
+//   real-time factor = (sim_time - start_time) / wall_seconds, rate = particle_steps /
+//   wall_seconds, ETA = (end_time - sim_time) / real-time factor (s of wall time).
 struct RunProgress {
   double sim_time = 0.0;              // s
   double end_time = 0.0;              // s
@@ -31,7 +32,7 @@ struct RunProgress {
   double eta = 0.0;                   // s of wall time left
 };
 RunProgress run_progress(double sim_time, double end_time, double wall_seconds,
-                         std::int64_t particle_steps);
+                         std::int64_t particle_steps, double start_time = 0.0);
 
 // "t = 0.120 / 0.400 s (30.0 %), real-time factor 0.052, 1.23e+07 particle-steps/s, ETA 5 s"
 std::string progress_line(const RunProgress& p);
@@ -43,7 +44,10 @@ std::string progress_line(double sim_time, double end_time, double wall_seconds,
 // (state at t_k, SI units, world frame; 17 significant digits, so a value reads back exactly).
 class CouplingRecord {
  public:
-  explicit CouplingRecord(const std::string& path);  // CouplingError if it cannot be written
+  // resume_at: -1 a new file; else the bytes of the existing file to keep (a resumed run,
+  // run_checkpoint.hpp), the rest cut off. CouplingError if it cannot be written.
+  explicit CouplingRecord(const std::string& path, std::int64_t resume_at = -1);
+  std::int64_t bytes() const;  // the file's size now (everything written is flushed)
   void write(const StepStates& s, const StepWrenches& w);
 
  private:
@@ -57,7 +61,10 @@ class CouplingRecord {
 // joint (gap m, misalignment rad), in the multibody's order; 17 significant digits.
 class JointRecord {
  public:
-  explicit JointRecord(const std::string& path);  // CouplingError if it cannot be written
+  // resume_at: -1 a new file; else the bytes of the existing file to keep (a resumed run,
+  // run_checkpoint.hpp), the rest cut off. CouplingError if it cannot be written.
+  explicit JointRecord(const std::string& path, std::int64_t resume_at = -1);
+  std::int64_t bytes() const;  // the file's size now (everything written is flushed)
   void write(std::int64_t step, const mbd::Multibody& mb);
 
  private:
@@ -72,7 +79,10 @@ class JointRecord {
 // Programs write it at dem.output.seed_state_rate of sim time (due_at).
 class SeedRecord {
  public:
-  explicit SeedRecord(const std::string& path);  // CouplingError if it cannot be written
+  // resume_at: -1 a new file; else the bytes of the existing file to keep (a resumed run,
+  // run_checkpoint.hpp), the rest cut off. CouplingError if it cannot be written.
+  explicit SeedRecord(const std::string& path, std::int64_t resume_at = -1);
+  std::int64_t bytes() const;  // the file's size now (everything written is flushed)
   void write(double time, const std::vector<SeedSnapshot>& seeds);
 
  private:

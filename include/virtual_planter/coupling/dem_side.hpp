@@ -42,6 +42,7 @@
 
 #include "virtual_planter/coupling/coupled_case.hpp"
 #include "virtual_planter/coupling/step_data.hpp"
+#include "virtual_planter/dem/binary_io.hpp"
 #include "virtual_planter/dem/height_map.hpp"
 #include "virtual_planter/dem/simulation.hpp"
 #include "virtual_planter/mbd/urdf_collisions.hpp"
@@ -100,6 +101,13 @@ class DemSide {
   std::int64_t particle_steps() const { return particle_steps_; }
   std::int64_t awake_particle_steps() const { return awake_particle_steps_; }
   std::int64_t next_step() const { return next_step_; }
+
+  // The whole state (a coupled run's checkpoint, run_checkpoint.hpp): the DEM with its contact
+  // histories, the seeds and the streaming state. restore() on a DemSide made from the same
+  // case continues bitwise as the saved one (same thread count); DemError for a file that does
+  // not fit the case.
+  void save(dem::BinaryWriter& w) const;
+  void restore(dem::BinaryReader& r);
 
  private:
   struct Seed {

@@ -20,6 +20,7 @@
 
 #include "virtual_planter/coupling/coupled_case.hpp"
 #include "virtual_planter/coupling/step_data.hpp"
+#include "virtual_planter/dem/binary_io.hpp"
 #include "virtual_planter/mbd/multibody.hpp"
 #include "virtual_planter/mbd/seed_meter.hpp"
 
@@ -43,6 +44,12 @@ class MbdSide {
   void apply(const StepWrenches& w);
 
   const mbd::Multibody& multibody() const { return multibody_; }
+
+  // The whole state (a coupled run's checkpoint, run_checkpoint.hpp): the multibody, the seed
+  // meter and the releases of the next step. restore() on an MbdSide made from the same case
+  // continues bitwise as the saved one; DemError / MbdError for a file that does not fit.
+  void save(dem::BinaryWriter& w) const;
+  void restore(dem::BinaryReader& r);
 
  private:
   void advance_meter();

@@ -49,6 +49,9 @@
 
 namespace vp::dem {
 
+class BinaryReader;
+class BinaryWriter;
+
 struct SimulationSettings {
   Vec3 domain_min = Vec3::Zero();        // m; particles leaving the box are removed
   Vec3 domain_max = Vec3::Ones();        // m
@@ -133,6 +136,10 @@ class Simulation {
   // missing, foreign, truncated, corrupt or other-version file.
   void save_checkpoint(const std::string& path) const;
   static Simulation load_checkpoint(const std::string& path);
+  // The same state as a part of another binary file (a coupled run's checkpoint,
+  // coupling/run_checkpoint.hpp): written to / read from the current position of w / r.
+  void write_state(BinaryWriter& w) const;
+  static Simulation read_state(BinaryReader& r);
 
   // Starts a new averaging window for the wall wrenches; body_wrench() is the average since.
   void begin_wrench_window();

@@ -127,6 +127,20 @@ class Multibody {
   bool is_prismatic(const std::string& joint) const;
   void set_joint_velocity(const std::string& joint, double qdot);
 
+  // The whole dynamic state (a coupled run's checkpoint, coupling/run_checkpoint.hpp): the
+  // time, every movable joint's position and velocity (link order), every link's last joint
+  // effort and every loop joint's last impulses. set_state(state()) on a multibody of the same
+  // description continues bitwise as the original; MbdError for other sizes or non-finite
+  // values (the multibody unchanged).
+  struct State {
+    double time = 0.0;                 // s
+    std::vector<double> q, qd;         // rad or m, rad/s or m/s
+    std::vector<double> effort;        // N*m or N, per link (root included)
+    std::vector<double> loop_impulse;  // 5 per loop joint (multibody.cpp: LoopTerm)
+  };
+  State state() const;
+  void set_state(const State& s);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

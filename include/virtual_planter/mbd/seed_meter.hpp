@@ -32,6 +32,16 @@ class SeedMeter {
   // Wheel speed for ground speed v, rad/s.
   double wheel_speed(double v) const;
 
+  // Where the wheel stands (a coupled run's checkpoint): set_state(state()) continues the
+  // releases exactly; MbdError for a non-finite angle or a negative count.
+  struct State {
+    double angle = 0.0;  // rad, total rotation
+    double next = 0.0;   // rad, angle of the next release
+    std::int64_t released = 0;
+  };
+  State state() const { return {angle_, next_, released_}; }
+  void set_state(const State& s);
+
  private:
   int cells_;
   double spacing_;

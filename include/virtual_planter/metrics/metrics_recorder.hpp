@@ -38,6 +38,16 @@ class MetricsRecorder {
   MetricsReport report() const;
   double last_time() const { return tracker_.last_time(); }
 
+  // The whole state (a coupled run's checkpoint): set_state(state()) continues exactly;
+  // std::invalid_argument for a state of another station count.
+  struct State {
+    SeedEventTracker::State tracker;
+    std::vector<FurrowProfile> furrow;  // taken so far
+    std::vector<bool> done;             // per station
+  };
+  State state() const { return {tracker_.state(), furrow_, done_}; }
+  void set_state(const State& s);
+
  private:
   MetricsSettings settings_;
   double speed_, target_, radius_, width_;

@@ -105,7 +105,7 @@ class SeedEventTracker {
   void finish();
   double last_time() const { return last_time_; }
 
- private:
+  // One seed's track: its events so far and where its current rest began.
   struct Track {
     SeedEvents e;
     Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // where the current rest began
@@ -115,6 +115,20 @@ class SeedEventTracker {
     double reached_time = std::numeric_limits<double>::infinity();
     double wheel_since = std::numeric_limits<double>::infinity();
   };
+  // The whole state (a coupled run's checkpoint): set_state(state()) continues exactly.
+  struct State {
+    std::map<std::int64_t, Track> tracks;
+    double last_time = -1e300;  // s
+    bool finished = false;
+  };
+  State state() const { return {tracks_, last_time_, finished_}; }
+  void set_state(const State& s) {
+    tracks_ = s.tracks;
+    last_time_ = s.last_time;
+    finished_ = s.finished;
+  }
+
+ private:
   EventSettings settings_;
   std::map<std::int64_t, Track> tracks_;
   double last_time_ = -1e300;
