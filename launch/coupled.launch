@@ -14,6 +14,9 @@
        cache      folder of the settled beds (default: output/beds under the current directory)
        bed_seed   dem.bed.seed, the bed's random seed (replicates of a run on another bed)
        gui        true: rviz with rviz:=FILE (default config/rviz/<case>.rviz)
+       resume     true: continue the run in output:= from its newest complete checkpoint (the
+                  case's checkpoint_interval; coupling/run_checkpoint.hpp) with the same
+                  arguments; the outputs end as an uninterrupted run's
      The case is checked first (vp_resolve_case: one line naming the file, key or argument)
      and loaded into a cleared /coupling namespace, so no key of an earlier run on the same
      master is left in it. -->
@@ -30,6 +33,9 @@
   <arg name="rviz" default="$(find virtual_planter)/config/rviz/$(arg case).rviz"/>
   <arg name="startup_timeout" default="600"/>
   <arg name="step_timeout" default="60"/>
+  <arg name="resume" default="false"/>
+  <!-- The nodes whose checkpoints make one complete (sowing.launch adds metrics). -->
+  <arg name="checkpoint_parts" default="mbd dem"/>
 
   <param name="use_sim_time" value="true"/>
   <!-- Read by vp_launch for its last line. -->
@@ -51,11 +57,15 @@
     <param name="output_dir" value="$(arg output)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="checkpoint_parts" value="$(arg checkpoint_parts)"/>
   </node>
   <node name="dem_node" pkg="virtual_planter" type="dem_node" output="screen" required="true">
     <param name="output_dir" value="$(arg output)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="checkpoint_parts" value="$(arg checkpoint_parts)"/>
   </node>
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher"/>
   <node if="$(arg gui)" name="rviz" pkg="rviz" type="rviz" args="-d $(arg rviz)"/>

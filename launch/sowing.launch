@@ -13,6 +13,11 @@
                 joint_states, the soil cloud, the body wrenches, the case, the metrics results
                 and markers); play it back with playback.launch bag:=<output>/run.bag, and
                 recompute the metrics with plots by vp_report <output>/run.bag
+     resume     true: continue the run in output:= from its newest complete checkpoint (the
+                scenario's checkpoint_interval), with the same arguments; coupling.csv,
+                joints.csv, seeds.csv and the metrics end as an uninterrupted run's. With
+                record:=true the resumed part is recorded in run_resumed.bag (the killed
+                recorder's part stays in run.bag.active; rosbag reindex makes it readable)
      duration, cache, bed_seed, gui, rviz, startup_timeout, step_timeout: as coupled.launch.
      Outputs: coupling.csv (every body's state and wrench per step: the parts' draught),
      joints.csv, seeds.csv (every seed's trajectory), metrics.json and metrics.csv (every
@@ -32,6 +37,8 @@
   <arg name="step_timeout" default="60"/>
   <arg name="record" default="false"/>
   <arg name="bed_seed" default=""/>
+  <arg name="resume" default="false"/>
+  <arg name="bag" value="$(eval output + ('/run_resumed.bag' if resume else '/run.bag'))"/>
   <include file="$(find virtual_planter)/launch/coupled.launch">
     <arg name="case" value="$(arg scenario)"/>
     <arg name="case_file" value="$(arg scenario_file)"/>
@@ -45,11 +52,13 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="startup_timeout" value="$(arg startup_timeout)"/>
     <arg name="step_timeout" value="$(arg step_timeout)"/>
+    <arg name="resume" value="$(arg resume)"/>
+    <arg name="checkpoint_parts" value="mbd dem metrics"/>
   </include>
   <!-- Not required: vp_launch stops it (SIGINT: it writes what it has queued and closes the
        bag) once the simulation nodes have ended. -->
   <node if="$(arg record)" name="record" pkg="rosbag" type="record"
-        args="--output-name=$(arg output)/run.bag --tcpnodelay /dem/seed_states /tf /tf_static
+        args="--output-name=$(arg bag) --tcpnodelay /dem/seed_states /tf /tf_static
               /clock /joint_states /dem/soil_cloud /dem/seed_markers /coupling/body_wrenches
               /metrics/case /metrics/seed_events /metrics/displacements /metrics/spacing
               /metrics/furrow /metrics/markers"/>
@@ -58,5 +67,7 @@
     <param name="output_dir" value="$(arg output)"/>
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="checkpoint_parts" value="mbd dem metrics"/>
   </node>
 </launch>

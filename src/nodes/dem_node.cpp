@@ -11,7 +11,10 @@
 // time step at start (coupled_case.hpp), progress (sim time, percent, real-time factor,
 // particle-steps/s, ETA) and at the end the lost particles of the bed making and of the run
 // (lost_particles.hpp; ROS_WARN when not zero). Writes <~output_dir>/summary.json (RunSummary,
-// coupled_run.hpp) and, with seeds, seeds.csv (every seed's trajectory at the seed state rate).
+// coupled_run.hpp) and, with seeds, seeds.csv (every seed's trajectory at the seed state rate);
+// with the case's checkpoint_interval its checkpoints (part "dem", run_checkpoint.hpp: the DEM
+// with its contact histories, the seeds, the streaming state, seeds.csv's size); with ~resume
+// it continues from the newest complete checkpoint (node_params.hpp).
 // Exit 0 after the last step, 1 with a message naming
 // the topic or parameter on any error (a wrong step, a missing body, a peer that is gone or
 // silent).
@@ -62,9 +65,22 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       c, vp::mbd::collision_shapes(p.robot_description, "robot_description", p.package_root),
       [](const std::string& line) { ROS_INFO("dem_node: %s", line.c_str()); });
   const std::int64_t steps = vp::coupling::step_count(c);
+  const vp::coupling::CheckpointStore store = vp::ros_io::checkpoint_store(p, "dem");
+  std::int64_t kept = -1;  // bytes of seeds.csv to keep
+  if (p.resume) {
+    std::int64_t n = 0;
+    vp::dem::BinaryReader r = store.read_latest("dem", &n);
+    dem.restore(r);
+    kept = r.get<std::int64_t>();
+    r.finish();
+    ROS_INFO("dem_node: resuming from %s at t = %g s (step %lld)", store.path("dem", n).c_str(),
+             dem.simulation().time(), static_cast<long long>(n));
+  }
+  const std::int64_t first_step = dem.next_step(), particle_steps_before = dem.particle_steps();
+  const double sim_start = dem.simulation().time();
   std::filesystem::create_directories(p.output_dir);
   std::optional<vp::coupling::SeedRecord> seed_record;
-  if (!c.dem.seeds_file.empty()) seed_record.emplace(p.output_dir + "/seeds.csv");
+  if (!c.dem.seeds_file.empty()) seed_record.emplace(p.output_dir + "/seeds.csv", kept);
   ROS_INFO("dem_node: %zu spheres, %zu contact bodies; waiting for mbd_node",
            dem.simulation().particles().size(), c.dem.bodies.size());
   states.wait_for_publisher(p.startup_timeout);
@@ -72,8 +88,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const ros::WallTime start = ros::WallTime::now();
   ros::WallTime last_report = start, last_status = start;
   double integrating = 0.0;  // s of wall time inside DemSide::advance
-  for (std::int64_t k = 0; k < steps; ++k) {
-    const auto msg = states.wait(k == 0 ? p.startup_timeout : p.step_timeout);
+  for (std::int64_t k = first_step; k < steps; ++k) {
+    const auto msg = states.wait(k == first_step ? p.startup_timeout : p.step_timeout);
     const vp::coupling::StepStates s = vp::ros_io::from_msg(*msg);
     const ros::WallTime t0 = ros::WallTime::now();
     const vp::coupling::StepWrenches w = dem.advance(s);
@@ -94,9 +110,16 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (vp::coupling::due_at(s.time, w.end_time, c.dem.cloud_rate) &&
         cloud_pub.getNumSubscribers() > 0)
       cloud_pub.publish(vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), w.end_time));
+    if (vp::coupling::checkpoint_due(c, k + 1)) {
+      vp::dem::BinaryWriter out = store.writer();
+      dem.save(out);
+      out.put(seed_record ? seed_record->bytes() : std::int64_t(-1));
+      store.write("dem", k + 1, out);
+    }
     const ros::WallTime now = ros::WallTime::now();
-    const vp::coupling::RunProgress progress = vp::coupling::run_progress(
-        w.end_time, c.duration, (now - start).toSec(), dem.particle_steps());
+    const vp::coupling::RunProgress progress =
+        vp::coupling::run_progress(w.end_time, c.duration, (now - start).toSec(),
+                                   dem.particle_steps() - particle_steps_before, sim_start);
     if ((now - last_status).toSec() >= 1.0 || k + 1 == steps) {
       last_status = now;
       const std::int64_t lost = dem.simulation().lost_particles();

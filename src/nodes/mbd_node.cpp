@@ -7,7 +7,11 @@
 // before its next step, /clock stops, and coupling/paused (std_msgs/Bool, latched) tells
 // dem_node, whose step timeout then does not run. A paused mbd_node whose master has been gone
 // for ~step_timeout stops with an error (nobody can resume it).
-// Writes <output_dir>/coupling.csv, joints.csv (coupled_run.hpp) and <output_dir>/inputs/. Exit 0
+// Writes <output_dir>/coupling.csv, joints.csv (coupled_run.hpp) and <output_dir>/inputs/; with
+// the case's checkpoint_interval its checkpoints (part "mbd", run_checkpoint.hpp: the multibody,
+// the seed meter and the records' sizes) and joint_states at every checkpoint's time (so that a
+// resumed run's /tf, which starts there, interpolates as the uninterrupted one's); with ~resume
+// it continues from the newest complete checkpoint (node_params.hpp). Exit 0
 // at the end of the run, 1 with a message naming the topic or parameter on any error (a wrong step,
 // a missing body, a peer that is gone or silent past ~step_timeout).
 #include <ros/master.h>
@@ -48,9 +52,21 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     throw vp::coupling::CouplingError(pnh.resolveName("frame_rate") + " = " +
                                       std::to_string(frame_rate) + " Hz must be in (0, 1e5]");
   vp::coupling::MbdSide mbd(p.coupled, p.robot_description, "robot_description", p.package_root);
+  const vp::coupling::CheckpointStore store = vp::ros_io::checkpoint_store(p, "mbd");
+  std::int64_t kept[2] = {-1, -1};  // bytes of coupling.csv and joints.csv to keep
+  if (p.resume) {
+    std::int64_t n = 0;
+    vp::dem::BinaryReader r = store.read_latest("mbd", &n);
+    mbd.restore(r);
+    for (std::int64_t& k : kept) k = r.get<std::int64_t>();
+    r.finish();
+    ROS_INFO("mbd_node: resuming from %s at t = %g s (step %lld of %lld)",
+             store.path("mbd", n).c_str(), mbd.multibody().time(), static_cast<long long>(n),
+             static_cast<long long>(mbd.step_count()));
+  }
   vp::coupling::save_inputs(p.output_dir, p.case_yaml, p.robot_description, p.coupled);
-  vp::coupling::CouplingRecord record(p.output_dir + "/coupling.csv");
-  vp::coupling::JointRecord joint_record(p.output_dir + "/joints.csv");
+  vp::coupling::CouplingRecord record(p.output_dir + "/coupling.csv", kept[0]);
+  vp::coupling::JointRecord joint_record(p.output_dir + "/joints.csv", kept[1]);
 
   ros::Publisher states_pub =
       nh.advertise<virtual_planter::BodyStates>("coupling/body_states", 10, /*latch=*/true);
@@ -85,7 +101,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   wrenches.wait_for_publisher(p.startup_timeout);
   ROS_INFO("mbd_node: dem_node is up; coupling");
   const ros::WallTime start = ros::WallTime::now();
-  std::int64_t frames = 0;
+  auto frames = std::int64_t(std::floor(mbd.multibody().time() * frame_rate));
   while (!mbd.done()) {
     if (paused) {
       paused_msg.data = true;
@@ -117,7 +133,15 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     // listens to /clock, so a message per step would wake dem_node's threads thousands of
     // times a second in the middle of its OpenMP work.
     const auto frame = std::int64_t(std::floor(mbd.multibody().time() * frame_rate));
-    if (frame > frames || mbd.done()) {
+    const bool checkpoint = vp::coupling::checkpoint_due(p.coupled, mbd.step());
+    if (checkpoint) {
+      vp::dem::BinaryWriter w = store.writer();
+      mbd.save(w);
+      w.put(record.bytes());
+      w.put(joint_record.bytes());
+      store.write("mbd", mbd.step(), w);
+    }
+    if (frame > frames || mbd.done() || checkpoint) {
       frames = frame;
       rosgraph_msgs::Clock clock;
       clock.clock = ros::Time(mbd.multibody().time());

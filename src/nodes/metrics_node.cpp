@@ -13,12 +13,18 @@
 // metrics.csv (metrics_report.hpp), prints the headline figures and exits 0; exit 1 with a
 // message naming the topic or parameter when the seed states stop (dem_node gone or silent
 // past ~step_timeout) or the case has no seed meter.
+// Checkpoints (the case's checkpoint_interval; part "metrics", run_checkpoint.hpp): checkpoint n
+// is the state after every seed state and soil cloud stamped up to t_n = n h, written once a
+// seed state and (when clouds are followed) a cloud stamped after t_n have arrived (each topic
+// arrives in order, so nothing up to t_n is still on its way) and the clouds up to t_n are taken;
+// with ~resume it continues from the newest complete checkpoint (node_params.hpp).
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <virtual_planter/SeedStates.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -37,6 +43,24 @@ using vp::coupling::CouplingError;
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const vp::ros_io::NodeParams p = vp::ros_io::load_node_params(nh, pnh);
   vp::ros_io::MetricsFeed feed(p.coupled, p.case_namespace);
+  const vp::coupling::CheckpointStore store = vp::ros_io::checkpoint_store(p, "metrics");
+  const double h = p.coupled.mbd.settings.time_step;
+  const std::int64_t period = vp::coupling::checkpoint_period(p.coupled);
+  std::int64_t next_checkpoint = period;  // 0: none
+  std::map<std::int64_t, std::vector<Eigen::Vector3d>> paths;
+  if (p.resume) {
+    std::int64_t n = 0;
+    vp::dem::BinaryReader r = store.read_latest("metrics", &n);
+    feed.set_state(vp::coupling::read_metrics_state(r));
+    const auto seeds = r.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < seeds; ++k) {
+      const auto id = r.get<std::int64_t>();
+      paths[id] = r.get_vector<Eigen::Vector3d>();
+    }
+    r.finish();
+    next_checkpoint = n + period;
+    ROS_INFO("metrics_node: resuming from %s (t = %g s)", store.path("metrics", n).c_str(), n * h);
+  }
 
   tf2_ros::Buffer tf(ros::Duration(600.0));
   tf2_ros::TransformListener listener(tf);
@@ -44,11 +68,14 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   seeds_in.follow_pause(nh, "coupling/paused");
   // Every cloud, in order (a lagging node must not skip the one a station is taken from).
   std::deque<sensor_msgs::PointCloud2::ConstPtr> clouds;
+  ros::Time last_cloud;  // the stamp of the newest cloud received
   ros::Subscriber cloud_sub;
   if (feed.wants_clouds())
     cloud_sub = nh.subscribe<sensor_msgs::PointCloud2>(
-        "dem/soil_cloud", 100,
-        [&clouds](const sensor_msgs::PointCloud2::ConstPtr& m) { clouds.push_back(m); });
+        "dem/soil_cloud", 100, [&](const sensor_msgs::PointCloud2::ConstPtr& m) {
+          clouds.push_back(m);
+          last_cloud = std::max(last_cloud, m->header.stamp);
+        });
   // The case these metrics are computed with: a bag of the run is enough for vp_report.
   auto case_pub = nh.advertise<std_msgs::String>("metrics/case", 1, true);
   std_msgs::String case_msg;
@@ -61,7 +88,6 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   auto furrow_pub = nh.advertise<virtual_planter::FurrowProfiles>("metrics/furrow", 1, true);
   auto markers_pub = nh.advertise<visualization_msgs::MarkerArray>("metrics/markers", 1, true);
 
-  std::map<std::int64_t, std::vector<Eigen::Vector3d>> paths;
   auto publish = [&](const vp::metrics::MetricsReport& r, double t) {
     events_pub.publish(vp::ros_io::seed_events_msg(r, t));
     displacements_pub.publish(vp::ros_io::displacements_msg(r, t));
@@ -97,6 +123,33 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     first = false;
     const double t = m->header.stamp.toSec();
     const bool last = feed.last(m->header.stamp);
+    // Checkpoints whose time this sample is past (by more than half a step: stamps are step
+    // ends), before the sample is taken.
+    while (next_checkpoint > 0 && next_checkpoint < vp::coupling::step_count(p.coupled) &&
+           t > (double(next_checkpoint) + 0.5) * h) {
+      const ros::Time until((double(next_checkpoint) + 0.5) * h);
+      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(p.step_timeout);
+      while (feed.wants_clouds() &&
+             (last_cloud <= until || (!clouds.empty() && clouds.front()->header.stamp <= until))) {
+        if (!ros::ok()) throw CouplingError("metrics_node: shut down while checkpointing");
+        if (ros::WallTime::now() > give_up)
+          throw CouplingError(nh.resolveName("dem/soil_cloud") + ": no cloud after t = " +
+                              std::to_string(until.toSec()) + " s within ~step_timeout (" +
+                              std::to_string(p.step_timeout) + " s), or /tf lacks the share");
+        ros::spinOnce();
+        take_profiles(until);
+        ros::WallDuration(0.005).sleep();
+      }
+      vp::dem::BinaryWriter w = store.writer();
+      vp::coupling::write_metrics_state(w, feed.state());
+      w.put<std::uint64_t>(paths.size());
+      for (const auto& [id, path] : paths) {
+        w.put(id);
+        w.put_vector(path);
+      }
+      store.write("metrics", next_checkpoint, w);
+      next_checkpoint += period;
+    }
     // The parts at this sample's time from tf (it may lag the seed states by a frame).
     const ros::WallTime give_up =
         ros::WallTime::now() + ros::WallDuration(last ? 2.0 : p.step_timeout);

@@ -2,8 +2,10 @@
 
 #include <ros/package.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "virtual_planter/coupling/coupling_error.hpp"
 #include "virtual_planter/ros/conversions.hpp"
@@ -53,7 +55,26 @@ NodeParams load_node_params(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // which is ROS_HOME for nodes that roslaunch starts.
   pnh.param<std::string>("output_dir", p.output_dir,
                          (std::filesystem::current_path() / "output/coupled").string());
+  pnh.param("resume", p.resume, false);
+  std::string parts;
+  pnh.param<std::string>("checkpoint_parts", parts, "mbd dem");
+  std::istringstream words(parts);
+  for (std::string w; words >> w;) {
+    if (w != "mbd" && w != "dem" && w != "metrics")
+      throw coupling::CouplingError(pnh.resolveName("checkpoint_parts") + ": '" + w +
+                                    "' is not a checkpoint part; allowed: mbd, dem, metrics");
+    p.checkpoint_parts.push_back(w);
+  }
   return p;
+}
+
+coupling::CheckpointStore checkpoint_store(const NodeParams& p, const std::string& part) {
+  if (std::find(p.checkpoint_parts.begin(), p.checkpoint_parts.end(), part) ==
+      p.checkpoint_parts.end())
+    throw coupling::CouplingError("~checkpoint_parts does not list '" + part +
+                                  "', the part of this node");
+  return coupling::CheckpointStore(p.output_dir, p.checkpoint_parts,
+                                   coupling::run_key(p.case_yaml, p.robot_description));
 }
 
 }  // namespace vp::ros_io

@@ -4,6 +4,7 @@
 # all four events of each. Format: coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
 duration: 1.9 s
+checkpoint_interval: 0.3 s  # so that sowing.test can kill the run and resume it
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:

@@ -61,6 +61,9 @@ class MetricsFeed {
   double end() const { return end_; }
   double target() const { return target_; }
   double last_time() const { return recorder_.last_time(); }
+  // The recorder's state (a checkpoint, coupling/run_checkpoint.hpp).
+  metrics::MetricsRecorder::State state() const { return recorder_.state(); }
+  void set_state(const metrics::MetricsRecorder::State& s) { recorder_.set_state(s); }
 
  private:
   metrics::MetricsSettings settings_;

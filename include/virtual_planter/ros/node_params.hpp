@@ -6,8 +6,10 @@
 #include <ros/ros.h>
 
 #include <string>
+#include <vector>
 
 #include "virtual_planter/coupling/coupled_case.hpp"
+#include "virtual_planter/coupling/run_checkpoint.hpp"
 
 namespace vp::ros_io {
 
@@ -20,7 +22,16 @@ struct NodeParams {
   double startup_timeout = 600;   // ~startup_timeout, s of wall time to wait for the peer
   double step_timeout = 60;       // ~step_timeout, s of wall time to wait for one reply
   std::string output_dir;         // ~output_dir, default ./output/coupled (cwd)
+  // ~resume (default false): continue from the newest complete checkpoint of the run in
+  // output_dir (coupling/run_checkpoint.hpp); ~checkpoint_parts (default "mbd dem"; a sowing run
+  // adds "metrics"): the nodes whose checkpoints make one complete.
+  bool resume = false;
+  std::vector<std::string> checkpoint_parts;
 };
+
+// The run's checkpoints (output_dir/checkpoints) for the node of checkpoint part `part`;
+// CouplingError when ~checkpoint_parts does not list it.
+coupling::CheckpointStore checkpoint_store(const NodeParams& p, const std::string& part);
 
 // Throws config::ConfigError or coupling::CouplingError naming the parameter.
 NodeParams load_node_params(ros::NodeHandle& nh, ros::NodeHandle& pnh);
