@@ -93,6 +93,7 @@ add_library(vp_dem
   src/dem/particle_store.cpp
   src/dem/rayleigh_time_step.cpp
   src/dem/simulation.cpp
+  src/dem/simulation_guard.cpp
   src/dem/simulation_non_finite.cpp
   src/dem/simulation_sleep.cpp
   src/dem/height_map.cpp
@@ -267,6 +268,7 @@ if(CATKIN_ENABLE_TESTING OR VP_CORE_ONLY)
   vp_gtest(test_mesh_walls test/dem/test_mesh_walls.cpp vp_dem)
   vp_gtest(test_simulation test/dem/test_simulation.cpp vp_dem)
   vp_gtest(test_sleep test/dem/test_sleep.cpp vp_dem)
+  vp_gtest(test_blow_up_guard test/dem/test_blow_up_guard.cpp vp_dem)
   vp_gtest(test_height_map test/dem/test_height_map.cpp vp_dem)
   vp_gtest(test_clump_dynamics test/dem/test_clump_dynamics.cpp vp_dem)
   vp_gtest(test_vtk_writer test/dem/test_vtk_writer.cpp vp_dem)

@@ -11,6 +11,7 @@
 # Entry into the soil and the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
 travel: 3.75 m
+checkpoint_interval: 0.5 s  # resume:=true continues a killed run from the newest (README)
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:

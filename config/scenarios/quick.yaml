@@ -19,6 +19,7 @@
 # (docs/benchmarks.md: run time per metre for two bin lengths, against the plain run).
 urdf: package://virtual_planter/urdf/planter.urdf
 travel: 3.552 m
+checkpoint_interval: 0.5 s  # resume:=true continues a killed run from the newest (README)
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:

@@ -152,6 +152,17 @@ DemCase load_dem(const ConfigNode& n, const std::string& package_root,
     s.behind = z.get_quantity("behind", Dimension::kLength, Range::closed(0.0, 100.0));
     s.slab = z.get_quantity("slab", Dimension::kLength, Range::left_open(0.0, 100.0));
   }
+  if (n.has("guard")) {  // each key optional: the defaults of blow_up_guard.hpp
+    const ConfigNode z = n.child("guard");
+    dem::GuardSettings& g = c.guard;
+    for (auto [key, value] :
+         {std::pair{"max_speed", &g.max_speed}, std::pair{"max_rms_speed", &g.max_rms_speed},
+          std::pair{"max_body_speed", &g.max_body_speed}})
+      if (z.has(key))
+        *value = z.get_quantity(key, Dimension::kVelocity, Range::left_open(0.0, 1e4));
+    if (z.has("max_overlap"))
+      g.max_overlap = z.get_number("max_overlap", Range::left_open(0.0, 1.0));
+  }
   return c;
 }
 

@@ -137,6 +137,7 @@ RunSummary run_summary(const DemSide& dem, double wall_time) {
   s.seeds_released = std::int64_t(seeds.size());
   s.seeds_landed = landed_seeds(seeds);
   s.activity = dem.activity();
+  s.guard = dem.guard();
   return s;
 }
 
@@ -164,7 +165,9 @@ void write_summary(const std::string& path, const RunSummary& s) {
   for (std::size_t k = 0; k < s.activity.size(); ++k)
     out << (k ? ", " : "") << "[" << g("%.6g", s.activity[k].time) << ", " << s.activity[k].spheres
         << ", " << s.activity[k].awake << ", " << g("%.6g", s.activity[k].wall) << "]";
-  out << "]}\n";
+  out << "], \"guard\": {\"max_speed\": " << g("%.6g", s.guard.max_speed)
+      << ", \"rms_speed\": " << g("%.6g", s.guard.rms_speed)
+      << ", \"max_overlap\": " << g("%.6g", s.guard.max_overlap) << "}}\n";
   if (!out) throw CouplingError(path + ": cannot write the run summary");
 }
 

@@ -143,6 +143,7 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
   bin_length_ = bed.length;
   bin_width_ = bed.width;
   stream_ = c.dem.stream;
+  guard_ = c.dem.guard;
   wake_distance_ = c.dem.sleep.wake_distance;
   if (stream_.enabled) {  // the spheres enter at each step (stream())
     std::vector<std::size_t> order(soil.position.size());
@@ -166,12 +167,38 @@ DemSide::DemSide(const CoupledCase& c, const std::vector<mbd::CollisionShape>& s
   }
 }
 
+void DemSide::check_releases(const StepStates& s, const std::string& where) const {
+  const double slack = 1e-9 * std::max(1.0, std::abs(s.time + s.duration));
+  std::int64_t after = seeds_.empty() ? -1 : seeds_.back().id;
+  std::vector<std::int64_t> ids;
+  for (const SeedReleaseData& r : s.releases) {
+    const std::string seed = where + "seed release " + std::to_string(r.seed) + ": ";
+    if (!(std::isfinite(r.time) && r.time >= s.time - slack &&
+          r.time <= s.time + s.duration + slack))
+      throw CouplingError(seed + "time " + std::to_string(r.time) + " s is outside the step [" +
+                          std::to_string(s.time) + ", " + std::to_string(s.time + s.duration) +
+                          "] s");
+    if (!r.position.allFinite() || !r.linear_velocity.allFinite() ||
+        !r.angular_velocity.allFinite() || !finite_unit(r.orientation))
+      throw CouplingError(seed + "a non-finite state or a non-unit quaternion");
+    if (std::none_of(templates_.begin(), templates_.end(),
+                     [&](const sowing::SeedTemplate& t) { return t.shape == r.shape; }))
+      throw CouplingError(seed + "shape '" + r.shape + "' is not in the seeds file (dem.seeds)" +
+                          (templates_.empty() ? "; the case has no dem.seeds" : ""));
+    ids.push_back(r.seed);
+  }
+  std::sort(ids.begin(), ids.end());
+  for (std::int64_t id : ids) {
+    if (id <= after)
+      throw CouplingError(where + "seed release " + std::to_string(id) +
+                          ": released before (seed numbers run up, each once)");
+    after = id;
+  }
+}
+
 void DemSide::inject(const SeedReleaseData& r) {
   std::size_t t = 0;
-  while (t < templates_.size() && templates_[t].shape != r.shape) ++t;
-  if (t == templates_.size())
-    throw CouplingError("seed release " + std::to_string(r.seed) + ": shape '" + r.shape +
-                        "' is not in the seeds file (dem.seeds)");
+  while (templates_[t].shape != r.shape) ++t;  // check_releases: the shape is there
   const int mat = template_material_[t];
   const int clump =
       dem::inject_clump(sim_, templates_[t].clump, materials_.material(mat).density, mat,
@@ -252,12 +279,24 @@ StepWrenches DemSide::advance(const StepStates& s) {
   std::vector<std::string> received;
   for (const auto& b : s.bodies) received.push_back(b.name);
   const std::vector<std::size_t> at = match_bodies(names_, received, where);
+  check_releases(s, where);
   for (std::size_t b = 0; b < names_.size(); ++b) {
     const BodyStateData& d = s.bodies[at[b]];
     if (!d.position.allFinite() || !d.linear_velocity.allFinite() ||
         !d.angular_velocity.allFinite() || !finite_unit(d.orientation))
       throw CouplingError(where + "body '" + d.name +
                           "' has a non-finite state or a non-unit quaternion");
+    if (d.linear_velocity.norm() > guard_.max_body_speed)
+      throw CouplingError(
+          where + "body '" + d.name + "' moves at " + std::to_string(d.linear_velocity.norm()) +
+          " m/s, beyond dem.guard.max_body_speed " + std::to_string(guard_.max_body_speed) +
+          " m/s (t = " + std::to_string(s.time) +
+          " s). Likely cause: the multibody is unstable (springs or stops too "
+          "stiff for its time step) or its drive is set far too fast; the run "
+          "stops here, its last checkpoint (if any) is the last good state");
+  }
+  for (std::size_t b = 0; b < names_.size(); ++b) {
+    const BodyStateData& d = s.bodies[at[b]];
     sim_.set_body_state(bodies_[b], d.position, d.orientation.normalized(), d.linear_velocity,
                         d.angular_velocity);
   }
@@ -280,6 +319,14 @@ StepWrenches DemSide::advance(const StepStates& s) {
     inject(r);
   }
   if (end > dem_steps_) step_to(end);
+  const dem::GuardReport g = sim_.check_guard(guard_);
+  if (!g.violation.empty())
+    throw CouplingError(
+        "dem.guard: " + g.violation +
+        ". The run stops here; its last checkpoint (if any) is the last good state");
+  guard_max_.max_speed = std::max(guard_max_.max_speed, g.max_speed);
+  guard_max_.rms_speed = std::max(guard_max_.rms_speed, g.rms_speed);
+  guard_max_.max_overlap = std::max(guard_max_.max_overlap, g.max_overlap);
   wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (s.step == 0 || due_at(s.time, s.time + s.duration, kActivityRate))
     activity_.push_back(
@@ -362,7 +409,9 @@ void DemSide::save(dem::BinaryWriter& w) const {
   for (std::int64_t v : {next_step_, dem_steps_, particle_steps_, awake_particle_steps_,
                          std::int64_t(next_pending_)})
     w.put(v);
-  for (double v : {next_time_, in_to_, woken_to_, out_to_, wall_}) w.put(v);
+  for (double v : {next_time_, in_to_, woken_to_, out_to_, wall_, guard_max_.max_speed,
+                   guard_max_.rms_speed, guard_max_.max_overlap})
+    w.put(v);
   w.put_vector(gone_soil_);
   w.put_vector(gone_soil_radius_);
   w.put_vector(activity_);
@@ -399,7 +448,7 @@ void DemSide::restore(dem::BinaryReader& r) {
   }
   std::int64_t counts[5];
   for (std::int64_t& v : counts) v = r.get<std::int64_t>();
-  double at[5];
+  double at[8];
   for (double& v : at) v = r.get<double>();
   std::vector<Eigen::Vector3f> gone_soil = r.get_vector<Eigen::Vector3f>();
   std::vector<double> gone_soil_radius = r.get_vector<double>();
@@ -423,6 +472,9 @@ void DemSide::restore(dem::BinaryReader& r) {
   woken_to_ = at[2];
   out_to_ = at[3];
   wall_ = at[4];
+  guard_max_.max_speed = at[5];
+  guard_max_.rms_speed = at[6];
+  guard_max_.max_overlap = at[7];
   gone_soil_ = std::move(gone_soil);
   gone_soil_radius_ = std::move(gone_soil_radius);
   activity_ = std::move(activity);

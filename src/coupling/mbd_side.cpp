@@ -1,5 +1,8 @@
 #include "virtual_planter/coupling/mbd_side.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "virtual_planter/coupling/body_match.hpp"
 #include "virtual_planter/coupling/coupling_error.hpp"
 
@@ -102,6 +105,10 @@ void MbdSide::apply(const StepWrenches& w) {
   if (w.step != step_)
     throw CouplingError(where + "expected step " + std::to_string(step_) +
                         " (a reply for another step is an error, not something to skip)");
+  const double end = multibody_.time() + multibody_.time_step();
+  if (!(std::abs(w.end_time - end) <= 1e-6 * std::max(1.0, end)))
+    throw CouplingError(where + "end time " + std::to_string(w.end_time) +
+                        " s is not the step's end " + std::to_string(end) + " s");
   std::vector<std::string> received;
   for (const BodyWrenchData& d : w.bodies) received.push_back(d.name);
   const std::vector<std::size_t> at = match_bodies(names_, received, where);

@@ -84,12 +84,15 @@ void Simulation::throw_non_finite() const {
       << vec(p.force[i]) << " N, torque " << vec(p.torque[i]) << " N m";
   }
   if (sphere < 0) throw DemError(m.str() + "(the offending particle was not found)");
-  const Material& mat = materials_.material(p.material[sphere]);
-  const double r = p.radius[sphere];
-  const double tr =
-      vp::dem::rayleigh_time_step(r, mat.density, mat.shear_modulus, mat.poisson_ratio);
+  throw DemError(m.str() + ". " + likely_cause(sphere));
+}
+
+std::string Simulation::likely_cause(std::int32_t sphere) const {
+  const ParticleStore& p = particles_;
+  std::ostringstream m;
   const double overlap = largest_overlap_fraction(sphere);
-  m << ". Material '" << mat.name << "', sphere radius " << r << " m. Likely cause: ";
+  m << "Material '" << materials_.material(p.material[sphere]).name << "', sphere radius "
+    << p.radius[sphere] << " m. Likely cause: ";
   if (overlap > kOverlapWarningFraction)
     m << "an overlap of " << 100.0 * overlap << " % of the radius (above "
       << 100.0 * kOverlapWarningFraction
@@ -97,9 +100,18 @@ void Simulation::throw_non_finite() const {
   else
     m << "no overlap above " << 100.0 * kOverlapWarningFraction
       << " % of the radius, so a non-finite input (a body pose or twist, an edited velocity)";
-  m << "; the time step " << dt << " s is " << dt / tr << " of this sphere's Rayleigh time step "
+  return m.str() + "; " + time_step_note(sphere);
+}
+
+std::string Simulation::time_step_note(std::int32_t sphere) const {
+  const Material& mat = materials_.material(particles_.material[sphere]);
+  const double dt = settings_.time_step;
+  const double tr = vp::dem::rayleigh_time_step(particles_.radius[sphere], mat.density,
+                                                mat.shear_modulus, mat.poisson_ratio);
+  std::ostringstream m;
+  m << "the time step " << dt << " s is " << dt / tr << " of this sphere's Rayleigh time step "
     << tr << " s (accepted up to " << settings_.max_rayleigh_fraction << ")";
-  throw DemError(m.str());
+  return m.str();
 }
 
 }  // namespace vp::dem

@@ -251,6 +251,88 @@ TEST_F(Sides, DemSideRefusesAWrongStepTimeOrBody) {
   EXPECT_EQ(dem_->next_step(), 0);
 }
 
+// A release message is checked whole before anything of it is applied: outside the step's
+// time, non-finite, an unknown shape, a seed number twice or released before.
+TEST_F(Sides, DemSideRefusesABadReleaseBeforeApplyingAnything) {
+  make(replaced(replaced(plate_yaml(), "time_step: 4e-5 s", "time_step: 4e-6 s"),
+                "  bodies: [{link: plate, material: steel}]",
+                "  bodies: [{link: plate, material: steel}]\n"
+                "  seeds: package://virtual_planter/config/seeds.yaml"));
+  vp::coupling::SeedReleaseData r;
+  r.time = 2e-4;
+  r.seed = 7;
+  r.shape = "horse_tooth";
+  r.position = {0.11, 0.04, 0.02};
+  auto refused = [&](auto edit, std::size_t copies = 1) {
+    vp::coupling::StepStates s = mbd_->states();
+    vp::coupling::SeedReleaseData q = r;
+    edit(q);
+    s.releases.assign(copies, q);
+    return error_of([&] { dem_->advance(s); });
+  };
+  EXPECT_NE(refused([](auto& q) { q.time = 5e-4; })
+                .find("seed release 7: time 0.000500 s is "
+                      "outside the step [0.000000, 0.000400]"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& q) { q.position.y() = NAN; }).find("seed release 7: a non-finite"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& q) { q.orientation.coeffs() *= 3.0; }).find("non-unit quaternion"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& q) { q.shape = "pumpkin"; }).find("shape 'pumpkin' is not in"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto&) {}, 2).find("seed release 7: released before"), std::string::npos);
+  EXPECT_EQ(dem_->next_step(), 0);  // nothing was applied
+  EXPECT_TRUE(dem_->seeds().empty());
+  EXPECT_EQ(dem_->simulation().time(), 0.0);
+  vp::coupling::StepStates s = mbd_->states();
+  s.releases = {r};
+  mbd_->apply(dem_->advance(s));
+  r.seed = 5;
+  r.time = 6e-4;
+  s = mbd_->states();
+  s.releases = {r};
+  EXPECT_NE(error_of([&] { dem_->advance(s); }).find("seed release 5: released before"),
+            std::string::npos);
+}
+
+TEST_F(Sides, MbdSideRefusesAReplyForAnotherTime) {
+  make(plate_yaml());
+  const vp::coupling::StepWrenches w{0, 1.0, {{"plate", {0, 0, 1}, {0, 0, 0}}}};
+  EXPECT_NE(error_of([&] {
+              mbd_->apply(w);
+            }).find("end time 1.000000 s is not the step's end 0.000400 s"),
+            std::string::npos);
+  EXPECT_EQ(mbd_->step(), 0);
+}
+
+// The blow-up guard's body bound (dem.guard.max_body_speed): a body arriving faster is named
+// with its speed and the likely cause; the case's dem.guard sets the bounds.
+TEST_F(Sides, ABodyBeyondMaxBodySpeedStopsTheRun) {
+  make(plate_yaml());
+  vp::coupling::StepStates s = mbd_->states();
+  s.bodies[0].linear_velocity = {12.0, 0.0, 0.0};
+  const std::string e = error_of([&] { dem_->advance(s); });
+  EXPECT_NE(e.find("body 'plate' moves at 12.000000 m/s, beyond dem.guard.max_body_speed "
+                   "10.000000 m/s"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("multibody is unstable"), std::string::npos) << e;
+  EXPECT_EQ(dem_->next_step(), 0);
+  const CoupledCase c =
+      case_from(replaced(plate_yaml(), "  bodies: [{link: plate, material: steel}]",
+                         "  bodies: [{link: plate, material: steel}]\n"
+                         "  guard: {max_body_speed: 20 m/s, max_overlap: 0.2}"));
+  EXPECT_EQ(c.dem.guard.max_body_speed, 20.0);
+  EXPECT_EQ(c.dem.guard.max_overlap, 0.2);
+  EXPECT_EQ(c.dem.guard.max_speed, 20.0);  // the default
+  EXPECT_NE(error_of([&] {
+              case_from(replaced(plate_yaml(), "  bodies: [{link: plate, material: steel}]",
+                                 "  bodies: [{link: plate, material: steel}]\n"
+                                 "  guard: {max_overlap: 2}"));
+            }).find("max_overlap"),
+            std::string::npos);
+}
+
 // N = ceil(h / dt_requested) with a relative tolerance of 1e-9: whole ratios stay as they are
 // even where the division rounds up by an ulp (5e-4 / 5e-5 = 10.000000000000002).
 TEST(CoupledCase, DemStepsPerMbdStepRoundUpOnlyRealFractions) {
@@ -315,6 +397,8 @@ TEST_F(Sides, ReleasedSeedsEnterTheBinAndAreReported) {
   // Injected at t = 2e-4 s and moved for the remaining 2e-4 s of the step, falling at ~1 m/s.
   EXPECT_NEAR(seeds[0].position.z(), 0.02 - 2e-4 * 1.0, 1e-5);
   r.shape = "pumpkin";
+  r.seed = 8;
+  r.time = 6e-4;
   s = mbd_->states();
   s.step = 1;
   s.time = 4e-4;
@@ -535,7 +619,8 @@ TEST(RunOutputs, SeedRecordSummaryAndLandedSeeds) {
             "\"particle_steps_per_s\": 80, \"awake_particle_steps\": 40, "
             "\"awake_particle_steps_per_s\": 20, \"bed_lost_particles\": 0, \"lost_particles\": 0, "
             "\"retired_particles\": 3, \"seeds_released\": 2, \"seeds_landed\": 1, "
-            "\"activity\": [[0.0003, 10, 8, 0.5], [0.0006, 10, 4, 2]]}\n");
+            "\"activity\": [[0.0003, 10, 8, 0.5], [0.0006, 10, 4, 2]], "
+            "\"guard\": {\"max_speed\": 0, \"rms_speed\": 0, \"max_overlap\": 0}}\n");
   // inputs/: the case as run, the URDF, the files it names and the versions with the bed seed.
   const CoupledCase plate = case_from(plate_yaml());
   vp::coupling::save_inputs(dir, plate_yaml(), "<robot/>", plate);

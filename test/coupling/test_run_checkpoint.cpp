@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 
 #include <unistd.h>
@@ -210,6 +211,57 @@ TEST(RunCheckpoint, RestoredSidesContinueBitwise) {
   vp::dem::BinaryReader r2 = store.read("run", kSaveAt);
   mbd2.restore(r2);
   EXPECT_NE(error_of([&] { dem2.restore(r2); }).find("does not fit the case"), std::string::npos);
+}
+
+// A body forced into the soil at an absurd speed (the plate of plate_on_slider.yaml thrown down
+// onto the beads at 8 m/s) stops the run with the DEM guard's diagnostic; the checkpoints
+// written before are intact: the newest restores to its step, and running on from it meets the
+// same stop, bitwise.
+TEST(RunCheckpoint, BlowUpStopsWithTheDiagnosticAndKeepsTheLastGoodCheckpoint) {
+  const std::string yaml =
+      replaced(read_text(kRoot + "/config/cases/plate_on_slider.yaml"), "  contact_bodies: [plate]",
+               "  contact_bodies: [plate]\n  initial_joints: [{joint: slider, "
+               "position: 0 m, velocity: -8 m/s}]");
+  CoupledCase c =
+      vp::coupling::load_case(vp::config::ConfigNode::load_string(yaml, "case.yaml"), kRoot, kRoot);
+  c.checkpoint_interval = 0.0008;  // every 2 steps: the plate hits the beads within 5
+  const std::string urdf = read_text(c.urdf_file);
+  const auto shapes = vp::mbd::collision_shapes(urdf, "plate.urdf", kRoot);
+  TempDir dir;
+  const CheckpointStore store(dir.path, {"run"}, vp::coupling::run_key(yaml, urdf));
+  auto run = [&](vp::coupling::MbdSide& mbd, vp::coupling::DemSide& dem) {
+    return error_of([&] {
+      vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto&) {
+        if (!vp::coupling::checkpoint_due(c, s.step + 1)) return;
+        vp::dem::BinaryWriter w = store.writer();
+        mbd.save(w);
+        dem.save(w);
+        store.write("run", s.step + 1, w);
+      });
+    });
+  };
+  vp::coupling::MbdSide mbd(c, urdf, "plate.urdf", kRoot);
+  vp::coupling::DemSide dem(c, shapes);
+  const std::string e = run(mbd, dem);
+  std::cout << e << "\n";
+  EXPECT_NE(e.find("dem.guard: blow-up at t = "), std::string::npos) << e;
+  EXPECT_NE(e.find("beyond max_"), std::string::npos) << e;
+  EXPECT_NE(e.find("Likely cause"), std::string::npos) << e;
+  EXPECT_NE(e.find("its last checkpoint (if any) is the last good state"), std::string::npos) << e;
+  const std::int64_t stopped = mbd.step();
+  EXPECT_LT(stopped, vp::coupling::step_count(c));
+  std::int64_t n = 0;
+  vp::dem::BinaryReader r = store.read_latest("run", &n);
+  EXPECT_GT(n, 0);
+  EXPECT_LE(n, stopped);
+  vp::coupling::MbdSide mbd2(c, urdf, "plate.urdf", kRoot);
+  vp::coupling::DemSide dem2(c, shapes);
+  mbd2.restore(r);
+  dem2.restore(r);
+  r.finish();
+  EXPECT_EQ(mbd2.step(), n);
+  EXPECT_EQ(run(mbd2, dem2), e);  // the same stop at the same step, bitwise
+  EXPECT_EQ(mbd2.step(), stopped);
 }
 
 }  // namespace

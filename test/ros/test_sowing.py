@@ -21,11 +21,19 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
     metrics.csv byte for byte, draught.csv is the coupling record's -F_x of every body at every
     step, report.md and the six plots are written; on a missing path, a bag without the run's
     topics, an empty bag and a truncated bag it exits 1 with one line naming the bag and what is
-    missing, and leaves the output folder as it was."""
+    missing, and leaves the output folder as it was;
+  - kill and resume: a second run of the same case is killed with SIGKILL (vp_launch and every
+    node at once, as a crash would) at a random moment after its first complete checkpoint
+    (the case's checkpoint_interval), then resumed with resume:=true: it continues from that
+    checkpoint and ends with coupling.csv, joints.csv, seeds.csv, metrics.json and metrics.csv
+    byte-identical to the uninterrupted run's (nothing written before the kill twice)."""
 import csv
 import json
 import math
 import os
+import random
+import re
+import signal
 import subprocess
 import tempfile
 import threading
@@ -56,6 +64,16 @@ def rows(path):
 def stats(values):
     m = sum(values) / len(values)
     return m, math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
+
+
+def complete_checkpoints(folder):
+    """Steps n with a file of every part (mbd, dem, metrics) in folder."""
+    parts = {}
+    for name in os.listdir(folder) if os.path.isdir(folder) else []:
+        m = re.fullmatch(r"(mbd|dem|metrics)_(\d{12})\.ckp", name)
+        if m:
+            parts.setdefault(int(m.group(2)), set()).add(m.group(1))
+    return sorted(n for n, p in parts.items() if p == {"mbd", "dem", "metrics"})
 
 
 class Sowing(unittest.TestCase):
@@ -333,6 +351,41 @@ class Sowing(unittest.TestCase):
             self.assertIn(says, lines[-1])
             self.assertEqual(os.listdir(out), ["mine.txt"], name)
             self.assertFalse([n for n in os.listdir(self.dir) if n.startswith(".vp_report_")])
+
+
+
+    def test_killed_run_resumes_to_identical_outputs(self):
+        out = os.path.join(self.dir, "killed")
+        args = [vp_launch_program(), "sowing.launch", "scenario:=short",
+                "scenario_file:=" + os.path.join(PKG, "test", "ros", "sowing_short.yaml"),
+                "output:=" + out, "cache:=" + os.path.join(self.dir, "beds")]
+        first = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        seed = random.randrange(1 << 30)
+        delay = random.Random(seed).uniform(0.0, 30.0)
+        while not complete_checkpoints(os.path.join(out, "checkpoints")):
+            self.assertIsNone(first.poll(), "the run ended before its first checkpoint")
+            time.sleep(0.2)
+        time.sleep(delay)
+        self.assertIsNone(first.poll(), "the run ended before it was killed")
+        before = complete_checkpoints(os.path.join(out, "checkpoints"))
+        first.kill()
+        subprocess.run(["pkill", "-9", "-f",
+                        r"__name:=(mbd_node|dem_node|metrics_node|robot_state_publisher)( |$)"])
+        first.wait()
+        print("killed %.1f s after the first complete checkpoint (random seed %d); complete "
+              "checkpoints then: %s" % (delay, seed, before))
+        p = subprocess.run(args + ["resume:=true"], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True, timeout=900)
+        self.assertEqual(p.returncode, 0, p.stdout[-3000:])
+        self.assertEqual(last_line(p.stdout), "run complete: outputs in " + out)
+        resumed = re.findall(r"(mbd|dem|metrics)_node: resuming from .*_(\d{12})\.ckp", p.stdout)
+        self.assertEqual(sorted(r[0] for r in resumed), ["dem", "mbd", "metrics"], p.stdout[-3000:])
+        self.assertEqual(len({r[1] for r in resumed}), 1)
+        self.assertGreaterEqual(int(resumed[0][1]), before[-1])
+        for name in ("coupling.csv", "joints.csv", "seeds.csv", "metrics.json", "metrics.csv"):
+            with open(os.path.join(self.out, name), "rb") as a, \
+                    open(os.path.join(out, name), "rb") as b:
+                self.assertTrue(a.read() == b.read(), name + " differs from the uninterrupted run's")
 
 
 if __name__ == "__main__":

@@ -54,6 +54,9 @@
 //                                           # bodies sleeps (dem/sleep_settings.hpp)
 //     stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}   # optional, needs sleep: only the
 //                                           # soil near the machine is in the DEM (dem_side.hpp)
+//     guard: {max_speed: 20 m/s, max_rms_speed: 5 m/s, max_overlap: 0.5,
+//             max_body_speed: 10 m/s}      # optional, each key too: the blow-up guard's
+//                                           # bounds (dem/blow_up_guard.hpp; these defaults)
 //   metrics: {events: {...}, parts: {...}, furrow: {...}}   # optional: seed events and furrow
 //                                           # profile settings (metrics/metrics_settings.hpp)
 //
@@ -151,6 +154,7 @@ struct DemCase {
   std::vector<dem::NamedPair> pairs;  // dem.pairs: replace these pairs of the materials file
   dem::SleepSettings sleep;           // enabled when dem.sleep is given
   StreamSettings stream;              // enabled when dem.stream is given
+  dem::GuardSettings guard;           // dem.guard, else the defaults
 };
 
 struct CoupledCase {

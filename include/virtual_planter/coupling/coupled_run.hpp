@@ -106,13 +106,15 @@ struct RunSummary {
   std::int64_t seeds_released = 0;
   std::int64_t seeds_landed = 0;  // at rest (speed < 0.05 m/s) below the original surface z = 0
   std::vector<DemSide::Activity> activity;  // spheres in the DEM and awake over time
+  dem::GuardReport guard;                   // the largest blow-up guard figures of the run
 };
 // The summary of `dem`'s run so far: wall_time s of the coupling loop.
 RunSummary run_summary(const DemSide& dem, double wall_time);
 // Seeds of `seeds` that have landed (as counted in RunSummary::seeds_landed).
 std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds);
 // Writes `s` as one JSON object (keys as the members, activity as [time, spheres, awake, wall]
-// rows, plus particle_steps_per_s and awake_particle_steps_per_s) to `path`.
+// rows, guard as {max_speed, rms_speed, max_overlap}, plus particle_steps_per_s and
+// awake_particle_steps_per_s) to `path`.
 void write_summary(const std::string& path, const RunSummary& s);
 
 // The soil height map of `dem` now (cells of `cell` m; dem.output.surface_rate) to

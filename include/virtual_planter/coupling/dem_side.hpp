@@ -10,9 +10,11 @@
 // clock at every step's end; the rounding only absorbs round-off in t_k (and keeps a case built
 // in code with another dt within dt/2 of the MBD time, without drift). Seeds released in the
 // step are injected at the DEM step nearest their release time. The reply holds the wrench
-// averaged over the N_k steps (force, torque about the link origin). CouplingError for a step
-// index other than the next, a time that does not follow the previous step, a missing, repeated
-// or unknown body, a non-finite or non-unit state, or a seed shape the seeds file lacks.
+// averaged over the N_k steps (force, torque about the link origin). The whole message is
+// checked before anything of it is applied: CouplingError for a step index other than the
+// next, a time that does not follow the previous step, a non-positive duration, a missing,
+// repeated or unknown body, a non-finite or non-unit state, and a release outside the step,
+// non-finite, of a shape the seeds file lacks, or of a seed number released before.
 //
 // Cost control (dem.sleep, dem.stream; coupled_case.hpp): with dem.sleep the soil at rest away
 // from the moving bodies sleeps (dem/sleep_settings.hpp). With dem.stream the DEM holds only the
@@ -31,6 +33,12 @@
 //   outputs), once that line has advanced a slab. The slab of sleepers between the two lines
 //   is the fixed support of the awake soil ahead of it.
 // soil_cloud() and seeds() cover the whole bin: spheres still to enter, in the DEM, and gone.
+//
+// Blow-up guard (dem.guard, dem/blow_up_guard.hpp): a contact body arriving faster than
+// max_body_speed, and after the step's DEM steps a particle faster than max_speed, the DEM's
+// mass moving at an RMS speed beyond max_rms_speed or a sphere pressed into a wall beyond
+// max_overlap of its radius, stop the run with a CouplingError that names the body or
+// particle, where, when and the likely cause; guard() holds the largest figures of the run.
 #pragma once
 
 #include <Eigen/Core>
@@ -101,6 +109,8 @@ class DemSide {
   std::int64_t particle_steps() const { return particle_steps_; }
   std::int64_t awake_particle_steps() const { return awake_particle_steps_; }
   std::int64_t next_step() const { return next_step_; }
+  // The largest guard figures over the run so far (violation empty).
+  const dem::GuardReport& guard() const { return guard_max_; }
 
   // The whole state (a coupled run's checkpoint, run_checkpoint.hpp): the DEM with its contact
   // histories, the seeds and the streaming state. restore() on a DemSide made from the same
@@ -115,6 +125,9 @@ class DemSide {
     std::string shape;
     int clump;
   };
+  // CouplingError (prefixed `where`) for a release outside the step's time, non-finite, with a
+  // non-unit quaternion, an unknown shape, or a seed number released before or twice.
+  void check_releases(const StepStates& s, const std::string& where) const;
   void inject(const SeedReleaseData& r);
   // dem.stream's in and out for the bodies' poses of now.
   void stream();
@@ -153,6 +166,8 @@ class DemSide {
   double wall_ = 0.0;  // s in advance()
   std::int64_t bin_spheres_ = 0;
   double bin_length_ = 0.0, bin_width_ = 0.0;  // m
+  dem::GuardSettings guard_;
+  dem::GuardReport guard_max_;
 };
 
 }  // namespace vp::coupling

@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "virtual_planter/dem/blow_up_guard.hpp"
 #include "virtual_planter/dem/cell_grid.hpp"
 #include "virtual_planter/dem/clump_store.hpp"
 #include "virtual_planter/dem/contact_batch.hpp"
@@ -141,6 +142,10 @@ class Simulation {
   void write_state(BinaryWriter& w) const;
   static Simulation read_state(BinaryReader& r);
 
+  // The blow-up guard's figures now and, when a bound of `g` is exceeded, the diagnostic
+  // (blow_up_guard.hpp; simulation_guard.cpp). O(particles + wall contacts).
+  GuardReport check_guard(const GuardSettings& g) const;
+
   // Starts a new averaging window for the wall wrenches; body_wrench() is the average since.
   void begin_wrench_window();
   BodyWrench body_wrench(int body) const { return bodies_.at(body).average_wrench(); }
@@ -209,6 +214,11 @@ class Simulation {
   // Largest overlap of particle slot i with a neighbour or wall, as a fraction of the smaller
   // radius (0 when none).
   double largest_overlap_fraction(std::int32_t i) const;
+  // "Material 'soil', sphere radius 0.006 m. Likely cause: ..." for particle slot i: its
+  // largest overlap and the time step against its Rayleigh step (simulation_non_finite.cpp).
+  std::string likely_cause(std::int32_t i) const;
+  // "the time step 5e-05 s is 0.8 of this sphere's Rayleigh time step ..." for slot i.
+  std::string time_step_note(std::int32_t i) const;
   // 1 / I about `axis` (any length) of particle slot i: 1 / (2/5 m r^2) for a free sphere;
   // u^T R I^-1 R^T u (u = axis / |axis|, I the principal moments, R the orientation) for a
   // clump member, the largest inverse moment when axis is zero.
