@@ -411,6 +411,45 @@ TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
   fs::remove_all(dir);
 }
 
+// A run cut off midway resumes from its newest complete checkpoint (a file of each of mbd,
+// dem and metrics for one step: resume:=true); one without a complete set starts afresh.
+TEST(ProgramInputs, SweepResumesACutOffRunFromItsCheckpoint) {
+  const fs::path dir = temp_dir(), bin = dir / "bin", out = dir / "sweep";
+  fs::create_directories(bin);
+  write_file(bin / "vp_launch",
+             "#!/bin/sh\nfor a in \"$@\"; do case $a in output:=*) o=${a#output:=};; esac; done\n"
+             "mkdir -p \"$o\"\ncat '" +
+                 (dir / "metrics.json").string() +
+                 "' > \"$o/metrics.json\"\necho '{}' > \"$o/summary.json\"\n"
+                 "echo \"$*\" >> '" +
+                 (dir / "calls.txt").string() + "'\necho \"run complete: outputs in $o\"\n");
+  fs::permissions(bin / "vp_launch", fs::perms::owner_all);
+  write_file(dir / "metrics.json", small_metrics_json());
+  for (const char* run : {"1.11_wedge", "1.11_spherical"})
+    fs::create_directories(out / run / "checkpoints");
+  for (const char* part : {"mbd", "dem", "metrics"})
+    write_file(out / "1.11_wedge" / "checkpoints" / (std::string(part) + "_000000000500.ckp"), "x");
+  write_file(out / "1.11_wedge" / "checkpoints" / "mbd_000000001000.ckp", "x");
+  for (const char* part : {"mbd", "dem"})
+    write_file(out / "1.11_spherical" / "checkpoints" / (std::string(part) + "_000000000500.ckp"),
+               "x");
+  const Result r =
+      run("PATH='" + bin.string() + "':$PATH MPLBACKEND=Agg /usr/bin/python3 " + kSource +
+              "/scripts/vp_sweep quick --speeds 1.11 --shapes "
+              "wedge,spherical --output " +
+              out.string(),
+          dir);
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "run 1 of 2 resumes from its checkpoint after step 500")) << r.out;
+  const std::string calls = read_file(dir / "calls.txt");
+  ASSERT_EQ(lines_of(calls), 2) << calls;
+  const std::string first = calls.substr(0, calls.find('\n'));
+  EXPECT_TRUE(contains(first, "output:=" + (out / "1.11_wedge").string())) << first;
+  EXPECT_TRUE(contains(first, "resume:=true")) << first;
+  EXPECT_FALSE(contains(calls.substr(first.size()), "resume:=true")) << calls;
+  fs::remove_all(dir);
+}
+
 // Command lines: a wrong option or argument is exit 2 with the usage, before anything runs.
 TEST(ProgramInputs, BadCommandLinesExitTwo) {
   const fs::path dir = temp_dir();
