@@ -1,8 +1,10 @@
-// Test support: reading a case file as text and editing it before loading (coupled_case.hpp).
+// Test support: reading a case file as text and editing it before loading (coupled_case.hpp),
+// and the message of what a call throws.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -21,6 +23,17 @@ inline std::string replaced(std::string text, const std::string& from, const std
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return text.replace(at, from.size(), to);
+}
+
+// What f() throws (its what()), "(no error)" when it does not.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 }  // namespace vp::test

@@ -27,6 +27,7 @@ using vp::coupling::CouplingError;
 
 const std::string kRoot = VP_SOURCE_DIR;
 
+using vp::test::error_of;
 using vp::test::read_text;
 using vp::test::replaced;
 
@@ -37,16 +38,6 @@ std::string plate_yaml() {
 CoupledCase case_from(const std::string& text) {
   return vp::coupling::load_case(vp::config::ConfigNode::load_string(text, "case.yaml"), kRoot,
                                  kRoot);
-}
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(CoupledCase, LoadsThePlateCase) {

@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using vp::coupling::CheckpointStore;
 using vp::coupling::CoupledCase;
+using vp::test::error_of;
 using vp::test::read_text;
 using vp::test::replaced;
 
@@ -34,16 +35,6 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
   std::string path;
 };
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 void write_part(const CheckpointStore& store, const std::string& part, std::int64_t n) {
   vp::dem::BinaryWriter w = store.writer();

@@ -374,19 +374,23 @@ TEST(ProgramInputs, ReportRefusesADamagedRunFolder) {
   fs::remove_all(dir);
 }
 
-TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
-  const fs::path dir = temp_dir(), bin = dir / "bin", out = dir / "sweep";
-  fs::create_directories(bin);
-  // Stands in for vp_launch: writes a run's metrics.json and summary.json into output:= and
-  // logs its call.
+// Stands in for vp_launch in bin/: writes a run's metrics.json (a copy of dir/metrics.json) and
+// summary.json into output:= and logs its arguments, one call per line, in dir/calls.txt.
+void write_stand_in_launch(const fs::path& bin, const fs::path& dir) {
   write_file(bin / "vp_launch",
              "#!/bin/sh\nfor a in \"$@\"; do case $a in output:=*) o=${a#output:=};; esac; done\n"
              "mkdir -p \"$o\"\ncat '" +
                  (dir / "metrics.json").string() +
                  "' > \"$o/metrics.json\"\necho '{}' > \"$o/summary.json\"\n"
-                 "echo \"$o\" >> '" +
+                 "echo \"$*\" >> '" +
                  (dir / "calls.txt").string() + "'\necho \"run complete: outputs in $o\"\n");
   fs::permissions(bin / "vp_launch", fs::perms::owner_all);
+}
+
+TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
+  const fs::path dir = temp_dir(), bin = dir / "bin", out = dir / "sweep";
+  fs::create_directories(bin);
+  write_stand_in_launch(bin, dir);
   write_file(dir / "metrics.json", small_metrics_json());
   for (const char* run : {"1.11_wedge", "1.11_spherical"}) {
     fs::create_directories(out / run);
@@ -405,7 +409,9 @@ TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
   EXPECT_TRUE(contains(r.out, (out / "1.11_spherical").string() +
                                   ": its metrics.json is unreadable (JSONDecodeError: "))
       << r.out;
-  EXPECT_EQ(read_file(dir / "calls.txt"), (out / "1.11_spherical").string() + "\n");
+  const std::string calls = read_file(dir / "calls.txt");
+  EXPECT_EQ(lines_of(calls), 1) << calls;
+  EXPECT_TRUE(contains(calls, "output:=" + (out / "1.11_spherical").string())) << calls;
   const std::string comparison = read_file(out / "comparison.csv");
   EXPECT_EQ(lines_of(comparison), 3) << comparison;  // the header and both runs
   fs::remove_all(dir);
@@ -416,14 +422,7 @@ TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
 TEST(ProgramInputs, SweepResumesACutOffRunFromItsCheckpoint) {
   const fs::path dir = temp_dir(), bin = dir / "bin", out = dir / "sweep";
   fs::create_directories(bin);
-  write_file(bin / "vp_launch",
-             "#!/bin/sh\nfor a in \"$@\"; do case $a in output:=*) o=${a#output:=};; esac; done\n"
-             "mkdir -p \"$o\"\ncat '" +
-                 (dir / "metrics.json").string() +
-                 "' > \"$o/metrics.json\"\necho '{}' > \"$o/summary.json\"\n"
-                 "echo \"$*\" >> '" +
-                 (dir / "calls.txt").string() + "'\necho \"run complete: outputs in $o\"\n");
-  fs::permissions(bin / "vp_launch", fs::perms::owner_all);
+  write_stand_in_launch(bin, dir);
   write_file(dir / "metrics.json", small_metrics_json());
   for (const char* run : {"1.11_wedge", "1.11_spherical"})
     fs::create_directories(out / run / "checkpoints");
