@@ -65,23 +65,29 @@ GuardReport Simulation::check_guard(const GuardSettings& g) const {
              energetic = r.rms_speed > g.max_rms_speed;
   if (!overlap && !fast && !energetic) return r;
   m << "blow-up at t = " << time_ << " s (DEM step " << step << "): ";
+  const MeshBody* mover = nullptr;  // the fastest body: what drives the soil
+  for (const MeshBody& b : bodies_)
+    if (!mover || b.velocity.norm() > mover->velocity.norm()) mover = &b;
+  auto cause = [&](std::int32_t i) {
+    std::ostringstream s;
+    s << "Likely cause: a body is forced into the soil faster than the soil can give way";
+    if (mover)
+      s << " (the fastest, '" << mover->name << "', moves at " << mover->velocity.norm() << " m/s)";
+    s << ", or " << time_step_note(i);
+    return s.str();
+  };
   if (overlap) {
-    const MeshBody* mover = nullptr;  // the fastest body: what drives the soil
-    for (const MeshBody& b : bodies_)
-      if (!mover || b.velocity.norm() > mover->velocity.norm()) mover = &b;
     m << where(pressed) << " overlaps body '" << bodies_[wall].name << "' by "
       << 100.0 * r.max_overlap << " % of its radius, beyond max_overlap " << 100.0 * g.max_overlap
-      << " %. Likely cause: a body is forced into the soil faster than the soil can give way (the "
-         "fastest, '"
-      << mover->name << "', moves at " << mover->velocity.norm() << " m/s), or "
-      << time_step_note(pressed);
+      << " %. " << cause(pressed);
   } else if (fast) {
     m << where(fastest) << " moves at " << r.max_speed << " m/s, beyond max_speed " << g.max_speed
-      << " m/s. " << likely_cause(fastest);
+      << " m/s; its largest overlap is " << 100.0 * largest_overlap_fraction(fastest)
+      << " % of its radius. " << cause(fastest);
   } else {
     m << "the kinetic energy of the DEM is that of all its mass moving at " << r.rms_speed
       << " m/s, beyond max_rms_speed " << g.max_rms_speed << " m/s (the fastest: " << where(fastest)
-      << ", " << r.max_speed << " m/s): the bed is exploding. " << likely_cause(fastest);
+      << ", " << r.max_speed << " m/s): the bed is exploding. " << cause(fastest);
   }
   r.violation = m.str();
   return r;

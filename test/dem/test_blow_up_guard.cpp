@@ -53,6 +53,7 @@ TEST(BlowUpGuard, AParticleBeyondMaxSpeedIsNamed) {
   EXPECT_TRUE(has(r.violation, "particle id " + std::to_string(id) + " at (0.5, 0.25, 0) m"))
       << r.violation;
   EXPECT_TRUE(has(r.violation, "moves at 30 m/s, beyond max_speed 20 m/s")) << r.violation;
+  EXPECT_TRUE(has(r.violation, "its largest overlap is 0 % of its radius")) << r.violation;
   EXPECT_TRUE(has(r.violation, "Rayleigh time step")) << r.violation;
   EXPECT_TRUE(has(r.violation, "blow-up at t = 0 s")) << r.violation;
 }

@@ -292,6 +292,39 @@ TEST(ProgramInputs, CoupleRefusesADamagedContactMesh) {
   fs::remove_all(dir);
 }
 
+// The plate thrown down onto the beads at 8 m/s: vp_couple stops with the blow-up guard's line
+// (exit 1), its checkpoint from before is intact, and --resume from it meets the same stop.
+TEST(ProgramInputs, CoupleStopsABlowUpAndKeepsItsLastCheckpoint) {
+  const fs::path dir = temp_dir(), stl = dir / "plate.stl", out = dir / "run";
+  write_file(stl, binary_stl(plate_triangles()));
+  const fs::path c = plate_case(dir, stl);
+  std::string text = read_file(c);
+  text.replace(text.find("duration: 0.004 s"), 17, "duration: 0.04 s\ncheckpoint_interval: 4e-4 s");
+  const std::string bodies = "contact_bodies: [plate]";
+  text.replace(text.find(bodies), bodies.size(),
+               bodies + "\n  initial_joints: [{joint: slider, position: 0 m, velocity: -8 m/s}]");
+  write_file(c, text);
+  const std::string prog = kBin + "/vp_couple " + c.string() + " --package-root " + kSource +
+                           " --output " + out.string();
+  Result r = run(prog, dir);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_EQ(r.err.rfind("vp_couple: dem.guard: blow-up at t = ", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "Likely cause")) << r.err;
+  EXPECT_EQ(lines_of(r.err), 1) << r.err;
+  std::vector<std::string> checkpoints;
+  for (const auto& e : fs::directory_iterator(out / "checkpoints"))
+    checkpoints.push_back(e.path().filename().string());
+  ASSERT_EQ(checkpoints.size(), 1u);
+  EXPECT_EQ(checkpoints[0].rfind("run_", 0), 0u) << checkpoints[0];
+  const Result again = run(prog + " --resume", dir);
+  EXPECT_EQ(again.status, 1);
+  EXPECT_TRUE(
+      contains(again.out, "resuming from " + (out / "checkpoints" / checkpoints[0]).string()))
+      << again.out;
+  EXPECT_EQ(again.err, r.err);  // the same stop, at the same step, bitwise
+  fs::remove_all(dir);
+}
+
 TEST(ProgramInputs, VirtualTestNamesTheCalibrationKey) {
   const fs::path dir = temp_dir();
   std::string config = read_file(kSource + "/config/calib/slip_test.yaml");
