@@ -119,7 +119,7 @@ std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds) {
   return n;
 }
 
-RunSummary run_summary(const DemSide& dem, double wall_time) {
+RunSummary run_summary(const DemSide& dem, double wall_time, const RunSummary& resumed_from) {
   const auto seeds = dem.seeds();
   const dem::Simulation& sim = dem.simulation();
   RunSummary s;
@@ -131,6 +131,8 @@ RunSummary run_summary(const DemSide& dem, double wall_time) {
   s.wall_time = wall_time;
   s.particle_steps = dem.particle_steps();
   s.awake_particle_steps = dem.awake_particle_steps();
+  s.resumed_particle_steps = resumed_from.particle_steps;
+  s.resumed_awake_particle_steps = resumed_from.awake_particle_steps;
   s.bed_lost_particles = dem.bed_lost_particles();
   s.lost_particles = sim.lost_particles();
   s.retired_particles = sim.retired_particles();
@@ -152,11 +154,12 @@ void write_summary(const std::string& path, const RunSummary& s) {
   out << "{\"spheres\": " << s.spheres << ", \"bin_spheres\": " << s.bin_spheres
       << ", \"mbd_steps\": " << s.mbd_steps << ", \"dem_steps\": " << s.dem_steps
       << ", \"sim_time\": " << g("%.9g", s.sim_time) << ", \"wall_time\": " << g("%.6g", wall)
-      << ", \"particle_steps\": " << s.particle_steps
-      << ", \"particle_steps_per_s\": " << g("%.6g", wall > 0 ? s.particle_steps / wall : 0.0)
+      << ", \"particle_steps\": " << s.particle_steps << ", \"particle_steps_per_s\": "
+      << g("%.6g", wall > 0 ? (s.particle_steps - s.resumed_particle_steps) / wall : 0.0)
       << ", \"awake_particle_steps\": " << s.awake_particle_steps
       << ", \"awake_particle_steps_per_s\": "
-      << g("%.6g", wall > 0 ? s.awake_particle_steps / wall : 0.0)
+      << g("%.6g",
+           wall > 0 ? (s.awake_particle_steps - s.resumed_awake_particle_steps) / wall : 0.0)
       << ", \"bed_lost_particles\": " << s.bed_lost_particles
       << ", \"lost_particles\": " << s.lost_particles
       << ", \"retired_particles\": " << s.retired_particles

@@ -77,6 +77,9 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
              dem.simulation().time(), static_cast<long long>(n));
   }
   const std::int64_t first_step = dem.next_step(), particle_steps_before = dem.particle_steps();
+  vp::coupling::RunSummary at_start;  // the particle-step sums before this process (resume)
+  at_start.particle_steps = particle_steps_before;
+  at_start.awake_particle_steps = dem.awake_particle_steps();
   const double sim_start = dem.simulation().time();
   std::filesystem::create_directories(p.output_dir);
   std::optional<vp::coupling::SeedRecord> seed_record;
@@ -143,7 +146,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       vp::ros_io::cloud_msg(dem.soil_cloud(c.dem.cloud_stride), dem.simulation().time()));
   markers_pub.publish(vp::ros_io::seed_markers(seeds, dem.simulation().time()));
   const vp::coupling::RunSummary summary =
-      vp::coupling::run_summary(dem, (ros::WallTime::now() - start).toSec());
+      vp::coupling::run_summary(dem, (ros::WallTime::now() - start).toSec(), at_start);
   vp::coupling::write_summary(p.output_dir + "/summary.json", summary);
   ROS_INFO("dem_node: %lld seeds released, %lld landed; wrote %s/summary.json%s",
            static_cast<long long>(summary.seeds_released),

@@ -111,6 +111,9 @@ int main(int argc, char** argv) {
     };
     const double t_start = elapsed(), sim_start = mbd.multibody().time();
     const std::int64_t steps_start = dem.particle_steps();
+    vp::coupling::RunSummary at_start;  // the particle-step sums before this process (resume)
+    at_start.particle_steps = steps_start;
+    at_start.awake_particle_steps = dem.awake_particle_steps();
     double last = t_start;
     vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto& w) {
       record.write(s, w);
@@ -153,7 +156,7 @@ int main(int argc, char** argv) {
     if (c.dem.surface_rate > 0)  // and the end state
       vp::coupling::write_surface(output, dem, c.dem.surface_cell);
     vp::coupling::write_summary((fs::path(output) / "summary.json").string(),
-                                vp::coupling::run_summary(dem, elapsed() - t_start));
+                                vp::coupling::run_summary(dem, elapsed() - t_start, at_start));
     if (metrics) {
       metrics->finish();
       const vp::metrics::MetricsReport r = metrics->report();

@@ -100,6 +100,9 @@ struct RunSummary {
   double wall_time = 0.0;                 // s of the coupling loop
   std::int64_t particle_steps = 0;        // sum over DEM steps of the spheres in the DEM
   std::int64_t awake_particle_steps = 0;  // the same of the spheres awake (dem.sleep)
+  // A resumed run: the two sums at its checkpoint (the rates count the steps after it only,
+  // those wall_time covers).
+  std::int64_t resumed_particle_steps = 0, resumed_awake_particle_steps = 0;
   std::int64_t bed_lost_particles = 0;
   std::int64_t lost_particles = 0;
   std::int64_t retired_particles = 0;  // left the DEM asleep (dem.stream)
@@ -108,8 +111,9 @@ struct RunSummary {
   std::vector<DemSide::Activity> activity;  // spheres in the DEM and awake over time
   dem::GuardReport guard;                   // the largest blow-up guard figures of the run
 };
-// The summary of `dem`'s run so far: wall_time s of the coupling loop.
-RunSummary run_summary(const DemSide& dem, double wall_time);
+// The summary of `dem`'s run so far: wall_time s of the coupling loop (of a resumed run: since
+// its checkpoint, whose particle-step sums `resumed_from` holds).
+RunSummary run_summary(const DemSide& dem, double wall_time, const RunSummary& resumed_from = {});
 // Seeds of `seeds` that have landed (as counted in RunSummary::seeds_landed).
 std::int64_t landed_seeds(const std::vector<SeedSnapshot>& seeds);
 // Writes `s` as one JSON object (keys as the members, activity as [time, spheres, awake, wall]
