@@ -215,6 +215,7 @@ TEST(RunCheckpoint, BlowUpStopsWithTheDiagnosticAndKeepsTheLastGoodCheckpoint) {
                "position: 0 m, velocity: -8 m/s}]");
   CoupledCase c =
       vp::coupling::load_case(vp::config::ConfigNode::load_string(yaml, "case.yaml"), kRoot, kRoot);
+  c.dem.guard.max_overlap = 0.5;   // the beads are elastic: half the radius is a blow-up
   c.checkpoint_interval = 0.0008;  // every 2 steps: the plate hits the beads within 5
   const std::string urdf = read_text(c.urdf_file);
   const auto shapes = vp::mbd::collision_shapes(urdf, "plate.urdf", kRoot);

@@ -80,7 +80,10 @@ TEST(BlowUpGuard, ASpherePressedIntoAWallBeyondMaxOverlapNamesTheBody) {
                     0);
   const std::int64_t id = sim.add_sphere(Vec3(0, 0, 0.4 * r), r, 0);
   sim.step(1);
-  const GuardReport g = sim.check_guard(GuardSettings{});
+  GuardSettings half;
+  half.max_overlap = 0.5;
+  EXPECT_TRUE(sim.check_guard(GuardSettings{}).violation.empty());  // the default: the radius
+  const GuardReport g = sim.check_guard(half);
   EXPECT_NEAR(g.max_overlap, 0.6, 1e-3);
   EXPECT_TRUE(has(g.violation, "particle id " + std::to_string(id))) << g.violation;
   EXPECT_TRUE(has(g.violation, "overlaps body 'share' by 59.99")) << g.violation;

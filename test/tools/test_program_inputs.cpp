@@ -303,6 +303,8 @@ TEST(ProgramInputs, CoupleStopsABlowUpAndKeepsItsLastCheckpoint) {
   const std::string bodies = "contact_bodies: [plate]";
   text.replace(text.find(bodies), bodies.size(),
                bodies + "\n  initial_joints: [{joint: slider, position: 0 m, velocity: -8 m/s}]");
+  const std::string walls = "  bodies: [{link: plate, material: steel}]";
+  text.replace(text.find(walls), walls.size(), walls + "\n  guard: {max_overlap: 0.5}");
   write_file(c, text);
   const std::string prog = kBin + "/vp_couple " + c.string() + " --package-root " + kSource +
                            " --output " + out.string();

@@ -54,7 +54,7 @@
 //                                           # bodies sleeps (dem/sleep_settings.hpp)
 //     stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}   # optional, needs sleep: only the
 //                                           # soil near the machine is in the DEM (dem_side.hpp)
-//     guard: {max_speed: 20 m/s, max_rms_speed: 5 m/s, max_overlap: 0.5,
+//     guard: {max_speed: 20 m/s, max_rms_speed: 5 m/s, max_overlap: 1,
 //             max_body_speed: 10 m/s}      # optional, each key too: the blow-up guard's
 //                                           # bounds (dem/blow_up_guard.hpp; these defaults)
 //   metrics: {events: {...}, parts: {...}, furrow: {...}}   # optional: seed events and furrow
