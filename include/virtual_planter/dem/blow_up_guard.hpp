@@ -12,8 +12,11 @@
 // whose mass moves at 5 m/s on average is exploding (the soil the tools move is a small part
 // of it); elastic contact overlaps stay at a few percent of the radius, but EEPA soil yields
 // plastically: under the machine a soil sphere on the bin's floor reached 50.06 % of its radius
-// on the short sowing scenario (test/ros/sowing_short.yaml), so the bound is the whole radius:
-// the sphere's centre at the wall, i.e. going through it. Bodies (the multibody's
+// on the short sowing scenario (test/ros/sowing_short.yaml) and 99.9996 % on the coarse sweep
+// case (test/ros/sweep_tiny.yaml at 1.47 m/s, where spheres are pushed through the tools and
+// lost), so by default the bound is the whole radius, which the measure (closest point to the
+// centre) cannot exceed: the overlap bound is off unless a case sets it (elastic materials:
+// 0.5 is a blow-up). Bodies (the multibody's
 // links, checked on arrival): 10 m/s, seven times the study's fastest speed.
 #pragma once
 
