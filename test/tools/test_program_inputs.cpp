@@ -422,6 +422,15 @@ void write_stand_in_launch(const fs::path& bin, const fs::path& dir) {
   fs::permissions(bin / "vp_launch", fs::perms::owner_all);
 }
 
+// vp_sweep quick at 1.11 m/s for the wedge and spherical shapes into `out`, with bin/ (the
+// stand-in vp_launch) first on PATH.
+Result run_sweep(const fs::path& bin, const fs::path& out, const fs::path& dir) {
+  return run("PATH='" + bin.string() + "':$PATH MPLBACKEND=Agg /usr/bin/python3 " + kSource +
+                 "/scripts/vp_sweep quick --speeds 1.11 --shapes wedge,spherical --output " +
+                 out.string(),
+             dir);
+}
+
 TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
   const fs::path dir = temp_dir(), bin = dir / "bin", out = dir / "sweep";
   fs::create_directories(bin);
@@ -433,12 +442,7 @@ TEST(ProgramInputs, SweepRunsAgainARunWhoseMetricsAreDamaged) {
   }
   write_file(out / "1.11_wedge" / "metrics.json", small_metrics_json());
   write_file(out / "1.11_spherical" / "metrics.json", small_metrics_json().substr(0, 80));
-  const Result r =
-      run("PATH='" + bin.string() + "':$PATH MPLBACKEND=Agg /usr/bin/python3 " + kSource +
-              "/scripts/vp_sweep quick --speeds 1.11 --shapes "
-              "wedge,spherical --output " +
-              out.string(),
-          dir);
+  const Result r = run_sweep(bin, out, dir);
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_TRUE(contains(r.out, (out / "1.11_wedge").string() + ": complete, skipped")) << r.out;
   EXPECT_TRUE(contains(r.out, (out / "1.11_spherical").string() +
@@ -467,12 +471,7 @@ TEST(ProgramInputs, SweepResumesACutOffRunFromItsCheckpoint) {
   for (const char* part : {"mbd", "dem"})
     write_file(out / "1.11_spherical" / "checkpoints" / (std::string(part) + "_000000000500.ckp"),
                "x");
-  const Result r =
-      run("PATH='" + bin.string() + "':$PATH MPLBACKEND=Agg /usr/bin/python3 " + kSource +
-              "/scripts/vp_sweep quick --speeds 1.11 --shapes "
-              "wedge,spherical --output " +
-              out.string(),
-          dir);
+  const Result r = run_sweep(bin, out, dir);
   EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_TRUE(contains(r.out, "run 1 of 2 resumes from its checkpoint after step 500")) << r.out;
   const std::string calls = read_file(dir / "calls.txt");
