@@ -79,6 +79,7 @@ add_library(vp_dem
   src/dem/binary_io.cpp
   src/dem/cell_grid.cpp
   src/dem/checkpoint.cpp
+  src/dem/checkpoint_check.cpp
   src/dem/clump_template.cpp
   src/dem/closest_point_triangle.cpp
   src/dem/contact_law.cpp

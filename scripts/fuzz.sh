@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes the project's readers with libFuzzer (clang, -fsanitize=fuzzer,address,undefined):
-#   bash scripts/fuzz.sh [SECONDS] [--junit DIR]     (default 60 s per fuzzer)
+#   bash scripts/fuzz.sh [SECONDS | --runs N] [--junit DIR]     (default 60 s per fuzzer)
 # Fuzzers (test/fuzz/): fuzz_stl (STL, binary and ASCII), fuzz_yaml (the YAML loaders), fuzz_checkpoint
 # and fuzz_bed (DEM checkpoints and bed files), fuzz_csv (numeric CSV tables), fuzz_coupling_msg
 # (BodyStates / BodyWrenches deserialized and converted).
@@ -10,9 +10,12 @@
 # working corpus .ws_sanitize/corpus/<fuzzer>/ (kept between runs) and the seeds: the hand-made ones
 # in test/fuzz/corpus/<fuzzer>/, the repository's own files (urdf/meshes/*.stl, the YAML files of
 # config/ and test/ros/, docs/results/**/*.csv) and the binary seeds that fuzz_make_seeds writes
-# with the current file formats. Prints per fuzzer its number of executions or what it found, and
+# with the current file formats. --runs N instead fuzzes N inputs per fuzzer from the random seed 1
+# and a fresh working corpus: the same inputs on every run of the same code, so that a CI result
+# does not depend on luck or on the machine's speed (scripts/run_tests.sh). Prints per fuzzer its
+# number of executions or what it found, and
 # one closing line
-#   "fuzz: N fuzzers clean, N s each (fuzz_stl N executions, ...)"  or
+#   "fuzz: N fuzzers clean, N s each (fuzz_stl N executions, ...)" (--runs: "N inputs each") or
 #   "fuzz: FAILED: ...; crash inputs in .ws_sanitize/crashes/<fuzzer>/"
 # Exit status 1 on any crash, sanitizer finding, timeout, out-of-memory, regression failure or
 # build failure. A crash input: fix the code, then keep the input in test/fuzz/regressions/<fuzzer>/.
@@ -23,15 +26,24 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/.ws_sanitize"
 seconds=60
+runs_each=""
 junit=""
 while (($#)); do
   case "$1" in
+    --runs)
+      runs_each=${2:?--runs needs a number}
+      [[ "$runs_each" =~ ^[1-9][0-9]*$ ]] || {
+        echo "fuzz.sh: --runs $runs_each: a whole number of inputs >= 1" >&2
+        exit 2
+      }
+      shift 2
+      ;;
     --junit)
       junit=${2:?--junit needs a folder}
       shift 2
       ;;
     *[!0-9]* | "")
-      echo "usage: $0 [SECONDS] [--junit DIR]" >&2
+      echo "usage: $0 [SECONDS | --runs N] [--junit DIR]" >&2
       exit 2
       ;;
     *)
@@ -111,6 +123,12 @@ for f in "${fuzzers[@]}"; do
   fi
 
   work="$build/corpus/$f"
+  limit=(-max_total_time="$seconds")
+  if [[ -n "$runs_each" ]]; then
+    work="$build/corpus_runs/$f"
+    rm -rf "$work"
+    limit=(-runs="$runs_each" -seed=1)
+  fi
   crashes="$build/crashes/$f"
   mkdir -p "$work" "$crashes"
   dirs=()
@@ -119,7 +137,8 @@ for f in "${fuzzers[@]}"; do
   done
   log="$build/fuzz_logs/$f.log"
   status=0
-  "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  began=$SECONDS
+  "$exe" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$crashes/" "$work" "${dirs[@]}" > "$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || true)
   fuzz_problem=""
@@ -129,13 +148,15 @@ for f in "${fuzzers[@]}"; do
     kept=$(grep -o "Test unit written to [^ ]*" "$log" | tail -n 1 | sed 's/Test unit written to //')
     fuzz_problem="$what; input: ${kept:-none written}; log: $log"
   fi
-  write_junit "$f" regressions "$regression_problem" "run_${seconds}s" "$fuzz_problem"
+  case_name="run_${seconds}s"
+  [[ -n "$runs_each" ]] && case_name="run_${runs_each}_inputs"
+  write_junit "$f" regressions "$regression_problem" "$case_name" "$fuzz_problem"
   if [[ -n "$regression_problem$fuzz_problem" ]]; then
     failed+=("$f")
     [[ -n "$regression_problem" ]] && echo "  $f: FAILED regressions: $regression_problem"
     [[ -n "$fuzz_problem" ]] && echo "  $f: FAILED after ${runs:-?} executions: $fuzz_problem"
   else
-    echo "  $f: ok, ${runs:-?} executions in $seconds s (${#regressions[@]} regression inputs)"
+    echo "  $f: ok, ${runs:-?} executions${runs_each:+ from seed 1} in $((SECONDS - began)) s (${#regressions[@]} regression inputs)"
   fi
   report+=("$f ${runs:-?} executions")
 done
@@ -146,4 +167,6 @@ if ((${#failed[@]})); then
   exit 1
 fi
 summary=$(printf '%s, ' "${report[@]}")
-echo "fuzz: ${#fuzzers[@]} fuzzers clean, $seconds s each (${summary%, }); total $((SECONDS - start)) s"
+each="$seconds s each"
+[[ -n "$runs_each" ]] && each="$runs_each inputs each from seed 1"
+echo "fuzz: ${#fuzzers[@]} fuzzers clean, $each (${summary%, }); total $((SECONDS - start)) s"

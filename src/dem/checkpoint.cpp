@@ -264,29 +264,7 @@ Simulation Simulation::read_state(BinaryReader& r) {
   sim.parallel_ = r.get<std::uint8_t>() != 0;
   sim.needs_build_ = r.get<std::uint8_t>() != 0;
   sim.forces_valid_ = r.get<std::uint8_t>() != 0;
-  // Sizes that must agree, so a consistent-looking but wrong file cannot index out of range.
-  const std::size_t n = p.position.size();
-  for (std::size_t len :
-       {p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
-        p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.material.size(), p.id.size(),
-        p.clump.size(), p.body_offset.size(), p.awake.size(), p.rest_time.size(),
-        p.rest_anchor.size(), sim.position_at_build_.size()})
-    if (len != n) r.fail("particle arrays of different lengths");
-  if (sim.retiring_.size() > n) r.fail("retiring flags beyond the particles");
-  const std::size_t nc = c.position.size();
-  for (std::size_t len : {c.orientation.size(), c.velocity.size(), c.angular_momentum.size(),
-                          c.force.size(), c.torque.size(), c.mass.size(), c.inertia.size(),
-                          c.alive.size(), c.awake.size(), c.rest_time.size()})
-    if (len != nc) r.fail("clump arrays of different lengths");
-  if (!sim.needs_build_ &&
-      (nl.offset.size() != n + 1 || nl.split.size() != n || sim.evaluate_.size() != n ||
-       nl.history.size() != nl.partner.size() || nl.active.size() != nl.partner.size() ||
-       nl.range.size() != std::size_t(settings.threads) + 1))
-    r.fail("neighbour list does not match the particles");
-  for (const WallContactList::Group& g : sim.walls_.groups)
-    if (g.count < 0 || g.count > WallContactList::kMaxContacts || g.first < 0 || g.first > g.last ||
-        g.last > std::int64_t(sim.walls_.triangles.size()))
-      r.fail("wall contact group out of range");
+  sim.check_restored(r);
   // Only from checked groups: a group's triangle range bounds the scratch space.
   sim.walls_.count_candidates();
   sim.wall_scratch_.resize(settings.threads * sim.walls_.max_candidates);

@@ -1,7 +1,8 @@
 // libFuzzer target: Simulation::load_checkpoint (dem/simulation.hpp) on the fuzz bytes as a file,
 // whole or as a payload framed with a valid header and checksum (framed_file.hpp), then the
-// Rayleigh time step of what it accepts (it reads every particle's material). A DemError is the
-// documented refusal; a crash, a sanitizer finding or any other exception is a finding.
+// Rayleigh time step of what it accepts (it reads every particle's material) and one step (it
+// reads every list that the checkpoint restored). A DemError is the documented refusal; a crash,
+// a sanitizer finding or any other exception is a finding.
 #include <cstdint>
 
 #include "framed_file.hpp"
@@ -29,8 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string& path =
       vp::fuzz::write_input(reinterpret_cast<const std::uint8_t*>(file.data()), file.size());
   try {
-    const vp::dem::Simulation sim = vp::dem::Simulation::load_checkpoint(path);
+    vp::dem::Simulation sim = vp::dem::Simulation::load_checkpoint(path);
     sim.rayleigh_time_step();
+    sim.step();
   } catch (const vp::dem::DemError&) {
   }
   return 0;

@@ -173,6 +173,9 @@ class Simulation {
 
  private:
   void check_time_step() const;
+  // Refuses (r.fail) a restored state whose arrays or indices do not fit together
+  // (checkpoint_check.cpp).
+  void check_restored(const BinaryReader& r) const;
   void rebuild();
   // The wall contact candidates only (particles kept in place, `drift` m from their positions
   // at the last rebuild), when the walls have moved but the particles have not.
