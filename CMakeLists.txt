@@ -235,7 +235,7 @@ if(NOT VP_CORE_ONLY)
   install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
   # vp_launch: on PATH once a workspace setup.bash is sourced (devel/bin, install/bin); vp_exec: the launch
   # files' way to run a program of the package (found as $(find virtual_planter)/scripts/vp_exec).
-  catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep scripts/vp_report
+  catkin_install_python(PROGRAMS scripts/vp_launch scripts/vp_sweep scripts/vp_report scripts/vp_batch
     DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
   install(PROGRAMS scripts/vp_exec DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 endif()
