@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -72,16 +74,97 @@ DesignFactor parse_design_factor(const std::string& text) {
   return f;
 }
 
-DesignRunSummary run_design(const std::string& design_csv, const std::vector<DesignFactor>& factors,
-                            const std::string& response, const std::string& results_csv,
-                            const RowRunner& runner, const RowProgress& progress) {
-  std::vector<std::string> required = {"run"};
-  for (const auto& f : factors) required.push_back(f.column);
-  const CsvTable design = read_numeric_csv(design_csv, required);
+namespace {
+
+std::vector<std::string> results_header(const std::vector<DesignFactor>& factors,
+                                        const std::string& response) {
   std::vector<std::string> header = {"run", "kind"};
   for (const auto& f : factors) header.push_back(f.column);
   for (const auto& f : factors) header.push_back(f.override);
   header.push_back(response);
+  return header;
+}
+
+// The whole data lines of a results file by run number (the first field of each line); a last
+// line without its end of line was cut off while it was written and does not count.
+std::map<long, std::string> result_lines(const std::string& path, const std::string& header) {
+  std::map<long, std::string> lines;
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::string> all = split(text, '\n');
+  all.pop_back();  // after the last end of line: empty, or a line cut off
+  if (all.empty()) return lines;
+  if (all.front() != header)
+    throw std::runtime_error(path + ": its header '" + all.front() + "' differs from '" + header +
+                             "' (another design or factor list)");
+  for (std::size_t k = 1; k < all.size(); ++k)
+    if (!all[k].empty()) lines[std::strtol(all[k].c_str(), nullptr, 10)] = all[k];
+  return lines;
+}
+
+}  // namespace
+
+std::vector<long> design_runs(const std::string& design_csv) {
+  const CsvTable design = read_numeric_csv(design_csv, {"run"});
+  std::vector<long> runs;
+  for (const auto& row : design.rows) runs.push_back(std::lround(row[column_index(design, "run")]));
+  return runs;
+}
+
+std::vector<long> pending_design_runs(const std::string& design_csv,
+                                      const std::vector<DesignFactor>& factors,
+                                      const std::string& response, const std::string& results_csv,
+                                      const std::function<std::string(long run)>& results_of) {
+  const std::string header = join(results_header(factors, response));
+  const std::map<long, std::string> done = result_lines(results_csv, header);
+  std::vector<long> pending;
+  for (long run : design_runs(design_csv))
+    if (!done.count(run) && !result_lines(results_of(run), header).count(run))
+      pending.push_back(run);
+  return pending;
+}
+
+void collect_design_results(const std::string& design_csv, const std::vector<DesignFactor>& factors,
+                            const std::string& response, const std::string& results_csv,
+                            const std::function<std::string(long run)>& results_of) {
+  const std::string header = join(results_header(factors, response));
+  const std::map<long, std::string> done = result_lines(results_csv, header);
+  std::string text = header + "\n", missing;
+  for (long run : design_runs(design_csv)) {
+    auto it = done.find(run);
+    if (it != done.end()) {
+      text += it->second + "\n";
+      continue;
+    }
+    const std::map<long, std::string> own = result_lines(results_of(run), header);
+    if (own.count(run))
+      text += own.at(run) + "\n";
+    else
+      missing += (missing.empty() ? "" : ", ") + std::to_string(run);
+  }
+  if (!missing.empty())
+    throw std::runtime_error(results_csv + ": not written: the results of design runs " + missing +
+                             " are missing (their tasks failed or have not run)");
+  const std::string temp = results_csv + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary);
+    if (!(out << text) || !out.flush()) throw std::runtime_error(temp + ": cannot write");
+  }
+  std::filesystem::rename(temp, results_csv);
+}
+
+DesignRunSummary run_design(const std::string& design_csv, const std::vector<DesignFactor>& factors,
+                            const std::string& response, const std::string& results_csv,
+                            const RowRunner& runner, const RowProgress& progress, long only_run) {
+  std::vector<std::string> required = {"run"};
+  for (const auto& f : factors) required.push_back(f.column);
+  const CsvTable design = read_numeric_csv(design_csv, required);
+  const std::vector<std::string> header = results_header(factors, response);
+  if (only_run >= 0) {
+    const std::vector<long> runs = design_runs(design_csv);
+    if (std::find(runs.begin(), runs.end(), only_run) == runs.end())
+      throw std::runtime_error(design_csv + ": the design has no run " + std::to_string(only_run));
+  }
 
   std::set<long> done;
   const std::string existing = first_line(results_csv);
@@ -114,6 +197,7 @@ DesignRunSummary run_design(const std::string& design_csv, const std::vector<Des
   for (std::size_t r = 0; r < design.rows.size(); ++r) {
     const std::vector<double>& row = design.rows[r];
     const long run = std::lround(row[column_index(design, "run")]);
+    if (only_run >= 0 && run != only_run) continue;
     if (done.count(run)) {
       ++summary.skipped;
       if (progress) progress(int(run), summary.runs, true);

@@ -1,5 +1,7 @@
 #include "virtual_planter/calib/response_surface.hpp"
 
+#include "virtual_planter/calib/csv_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -285,6 +287,27 @@ std::string anova_json(const Anova& a) {
   out += ",\"r2\":" + json_number(a.r2) + ",\"r2_adj\":" + json_number(a.r2_adj) +
          ",\"intercept\":" + json_number(a.intercept) + "}";
   return out;
+}
+
+ResponseSurface fit_response_surface_csv(const std::string& data,
+                                         const std::vector<std::string>& factors,
+                                         const std::string& response, ModelKind kind) {
+  std::vector<std::string> columns = factors;
+  columns.push_back(response);
+  const CsvTable table = read_numeric_csv(data, columns);
+  Eigen::MatrixXd x(table.rows.size(), factors.size());
+  Eigen::VectorXd y(table.rows.size());
+  const std::size_t y_col = column_index(table, response);
+  for (std::size_t j = 0; j < factors.size(); ++j) {
+    const std::size_t c = column_index(table, factors[j]);
+    for (std::size_t i = 0; i < table.rows.size(); ++i) x(i, j) = table.rows[i][c];
+  }
+  for (std::size_t i = 0; i < table.rows.size(); ++i) y(i) = table.rows[i][y_col];
+  try {
+    return fit_response_surface(x, y, factors, kind);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(data + ": " + e.what());
+  }
 }
 
 }  // namespace vp::calib

@@ -217,22 +217,7 @@ ResponseSurface fit_from_options(const Options& o, const std::string& command) {
   for (const std::string& f : factors)
     if (f == response)
       throw UsageError("response column '" + response + "' is also listed in --factors");
-  std::vector<std::string> columns = factors;
-  columns.push_back(response);
-  const CsvTable table = read_numeric_csv(data, columns);
-  Eigen::MatrixXd x(table.rows.size(), factors.size());
-  Eigen::VectorXd y(table.rows.size());
-  const std::size_t y_col = column_index(table, response);
-  for (std::size_t j = 0; j < factors.size(); ++j) {
-    const std::size_t c = column_index(table, factors[j]);
-    for (std::size_t i = 0; i < table.rows.size(); ++i) x(i, j) = table.rows[i][c];
-  }
-  for (std::size_t i = 0; i < table.rows.size(); ++i) y(i) = table.rows[i][y_col];
-  try {
-    return fit_response_surface(x, y, factors, kind);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(data + ": " + e.what());
-  }
+  return fit_response_surface_csv(data, factors, response, kind);
 }
 
 int analyze(int argc, char** argv) {

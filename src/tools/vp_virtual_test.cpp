@@ -22,12 +22,27 @@
 // are skipped, so an interrupted design resumes where it stopped. With --vary-seed each row
 // pours its soil with seed + run number, so that rows (replicated centre points above all) differ
 // in packing as repeated physical tests do; without it the DEM is deterministic and replicates
-// are identical (no pure error).
+// are identical (no pure error). --analyze linear|interaction|quadratic: once every row has its
+// response, fits that model to results.csv (response_surface.hpp, as vp_doe analyze) and writes
+// its ANOVA to DIR/analysis.json.
+// Backends (vp_batch, docs/cluster.md): --jobs N runs N rows at once on this machine,
+// --backend slurm submits the rows without a response as a Slurm job array and the joining of
+// results.csv (and the analysis) as a job after them (--dependency=afterok); --slurm-args
+// passes partition, time, memory; --wait waits for the jobs. Each row is then a task
+// `vp_virtual_test ... --row RUN` writing DIR/rows/RUN/{curve.csv,result.json,row.csv} (row.csv:
+// the header and the row's line of results.csv), and the final step `... --collect` joins them
+// into results.csv in the design's order: the same file as a run in one process. Logs in
+// DIR/batch/.
 // Exit status: 0 on success, 2 for command-line errors (unknown test or option, missing or
 // malformed value), 1 for errors in the files or the run; messages start with
 // "vp_virtual_test: ".
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -43,6 +58,7 @@
 #include "virtual_planter/calib/pair_overrides.hpp"
 #include "virtual_planter/calib/probe_test.hpp"
 #include "virtual_planter/calib/repose_test.hpp"
+#include "virtual_planter/calib/response_surface.hpp"
 #include "virtual_planter/calib/slip_test.hpp"
 #include "virtual_planter/dem/lost_particles.hpp"
 
@@ -55,7 +71,9 @@ using Clock = std::chrono::steady_clock;
 const char* const kUsage =
     "usage: vp_virtual_test slip|repose|probe CONFIG.yaml [--output DIR] "
     "[--set PAIR.FIELD=VALUE ...]\n"
-    "         [--design DESIGN.csv --factor COLUMN=PAIR.FIELD:LOW:HIGH ... [--vary-seed]]\n"
+    "         [--design DESIGN.csv --factor COLUMN=PAIR.FIELD:LOW:HIGH ... [--vary-seed]\n"
+    "          [--analyze linear|interaction|quadratic] [--backend local|slurm] [--jobs N]\n"
+    "          [--slurm-args \"ARGS\"] [--wait]]\n"
     "  PAIR: soil_steel | soil_soil\n"
     "  FIELD: restitution | static_friction | rolling_friction | surface_energy |\n"
     "         plasticity_ratio | adhesion_exponent | tangential_stiffness_multiplier\n";
@@ -70,7 +88,14 @@ struct Arguments {
   std::vector<std::string> set_texts;
   std::vector<PairOverride> overrides;
   std::vector<DesignFactor> factors;
+  std::vector<std::string> factor_texts;
   bool vary_seed = false;
+  std::string analyze;  // "" or the model to fit once the design is complete
+  std::string backend = "local", slurm_args;
+  long jobs = 1;
+  bool wait = false;
+  long row = -1;         // run only this design row (a batch task)
+  bool collect = false;  // join the rows' results into results.csv (the batch's final step)
 };
 
 // The arguments without the ones roslaunch adds to every <node> (__name:=..., __log:=...), so
@@ -95,14 +120,18 @@ Arguments parse_arguments(int argc, char** argv) {
   bool output_given = false;
   for (int i = 3; i < argc; i += 2) {
     const std::string name = argv[i];
-    if (name == "--vary-seed") {
-      a.vary_seed = true;
+    if (name == "--vary-seed" || name == "--wait" || name == "--collect") {
+      (name == "--vary-seed" ? a.vary_seed : name == "--wait" ? a.wait : a.collect) = true;
       --i;
       continue;
     }
-    if (name != "--output" && name != "--set" && name != "--design" && name != "--factor")
+    static const std::vector<std::string> kValued = {"--output", "--set",        "--design",
+                                                     "--factor", "--analyze",    "--backend",
+                                                     "--jobs",   "--slurm-args", "--row"};
+    if (std::find(kValued.begin(), kValued.end(), name) == kValued.end())
       throw UsageError("unknown option '" + name +
-                       "'; allowed: --output, --set, --design, --factor, --vary-seed");
+                       "'; allowed: --output, --set, --design, --factor, --vary-seed, --analyze, "
+                       "--backend, --jobs, --slurm-args, --wait");
     if (i + 1 >= argc) throw UsageError("option " + name + " needs a value");
     const std::string value = argv[i + 1];
     if (name == "--output") {
@@ -115,9 +144,39 @@ Arguments parse_arguments(int argc, char** argv) {
       a.design = value;
       continue;
     }
+    if (name == "--analyze") {
+      try {
+        parse_model_kind(value);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("option --analyze: ") + e.what());
+      }
+      a.analyze = value;
+      continue;
+    }
+    if (name == "--backend") {
+      if (value != "local" && value != "slurm")
+        throw UsageError("option --backend: '" + value + "'; allowed: local, slurm");
+      a.backend = value;
+      continue;
+    }
+    if (name == "--slurm-args") {
+      a.slurm_args = value;
+      continue;
+    }
+    if (name == "--jobs" || name == "--row") {
+      char* end = nullptr;
+      const long v = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || v < (name == "--jobs" ? 1 : 0) || v > 1000000)
+        throw UsageError("option " + name + ": '" + value + "'; allowed: " +
+                         (name == "--jobs" ? "a whole number of rows at once, at least 1"
+                                           : "a run number of the design"));
+      (name == "--jobs" ? a.jobs : a.row) = v;
+      continue;
+    }
     if (name == "--factor") {
       try {
         a.factors.push_back(parse_design_factor(value));
+        a.factor_texts.push_back(value);
       } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("option --factor: ") + e.what());
       }
@@ -133,6 +192,10 @@ Arguments parse_arguments(int argc, char** argv) {
   if (a.vary_seed && a.design.empty()) throw UsageError("--vary-seed needs --design");
   if (a.design.empty() != a.factors.empty())
     throw UsageError("--design and --factor go together (a design and the factors it varies)");
+  const bool batch = a.backend != "local" || a.jobs != 1 || a.wait || !a.slurm_args.empty() ||
+                     a.row >= 0 || a.collect || !a.analyze.empty();
+  if (batch && a.design.empty())
+    throw UsageError("--analyze, --backend, --jobs, --slurm-args and --wait need --design");
   return a;
 }
 
@@ -311,6 +374,81 @@ double run_into(const Arguments& a, const vp::config::ConfigNode& root, const Vi
   return outcome.response;
 }
 
+// --analyze: the ANOVA of the model fitted to DIR/results.csv, in DIR/analysis.json.
+void write_analysis(const Arguments& a, const fs::path& dir) {
+  if (a.analyze.empty()) return;
+  std::vector<std::string> columns;
+  for (const DesignFactor& f : a.factors) columns.push_back(f.column);
+  const ResponseSurface fit = fit_response_surface_csv(
+      (dir / "results.csv").string(), columns, response_name(a.test), parse_model_kind(a.analyze));
+  write_text(dir / "analysis.json", anova_json(fit.anova) + "\n");
+  std::cerr << "vp_virtual_test: " << a.analyze << " fit of " << response_name(a.test) << ": "
+            << (dir / "analysis.json").string() << std::endl;
+}
+
+// This program's command line for a batch task, absolute paths, without the backend options.
+std::vector<std::string> task_command(const Arguments& a) {
+  std::vector<std::string> c = {fs::read_symlink("/proc/self/exe").string(),
+                                a.test,
+                                fs::absolute(a.config).string(),
+                                "--output",
+                                fs::absolute(a.output).string(),
+                                "--design",
+                                fs::absolute(a.design).string()};
+  for (const std::string& t : a.set_texts) c.insert(c.end(), {"--set", t});
+  for (const std::string& t : a.factor_texts) c.insert(c.end(), {"--factor", t});
+  if (a.vary_seed) c.push_back("--vary-seed");
+  return c;
+}
+
+// Replaces this process with cmd (cmd[0] looked up on PATH when it has no '/'); throws
+// std::runtime_error with `problem` when that fails.
+[[noreturn]] void exec(std::vector<std::string> cmd, const std::string& problem) {
+  std::vector<char*> argv;
+  for (std::string& s : cmd) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  execvp(argv[0], argv.data());
+  throw std::runtime_error(problem + " (" + std::strerror(errno) + ")");
+}
+
+std::string json_list(const std::vector<std::string>& items) {
+  std::string s = "[";
+  for (std::size_t k = 0; k < items.size(); ++k) s += (k ? ", " : "") + json_string(items[k]);
+  return s + "]";
+}
+
+// --backend slurm or --jobs N: the rows without a response as tasks of vp_batch (on PATH, from
+// the workspace's setup.bash), the joining of results.csv (and the analysis) as its final step.
+// Replaces this process with vp_batch, whose exit status is the run's.
+int run_as_batch(const Arguments& a, const fs::path& dir, const std::vector<long>& pending) {
+  const std::vector<std::string> base = task_command(a);
+  std::vector<std::string> then = base;
+  then.push_back("--collect");
+  if (!a.analyze.empty()) then.insert(then.end(), {"--analyze", a.analyze});
+  const fs::path folder = fs::absolute(dir / "batch");
+  fs::create_directories(folder);
+  std::string tasks;
+  for (long run : pending) {
+    std::vector<std::string> c = base;
+    c.insert(c.end(), {"--row", std::to_string(run)});
+    tasks += std::string(tasks.empty() ? "" : ",\n  ") + "{\"name\": \"row_" + std::to_string(run) +
+             "\", \"command\": " + json_list(c) + "}";
+  }
+  if (pending.empty()) {
+    std::cerr << "vp_virtual_test: every design row has its response" << std::endl;
+    exec(then, then[0] + ": cannot run");
+  }
+  const fs::path plan = folder / "plan.json";
+  write_text(plan,
+             "{\"name\": " + json_string("vp_virtual_test_" + a.test) +
+                 ", \"folder\": " + json_string(folder.string()) + ",\n \"tasks\": [" + tasks +
+                 "],\n \"then\": {\"name\": \"results\", \"command\": " + json_list(then) + "}}\n");
+  std::vector<std::string> cmd = {"vp_batch", plan.string(),          "--backend",    a.backend,
+                                  "--jobs",   std::to_string(a.jobs), "--slurm-args", a.slurm_args};
+  if (a.wait) cmd.push_back("--wait");
+  exec(cmd, "vp_batch not found on PATH (source the workspace's devel/setup.bash)");
+}
+
 }  // namespace
 
 int main(int raw_argc, char** raw_argv) {
@@ -333,16 +471,35 @@ int main(int raw_argc, char** raw_argv) {
     VirtualTestSoil soil = load_virtual_test_soil(root);
     apply_pair_overrides(soil, a.overrides);
     const fs::path dir = a.output;
-    copy_inputs(a, soil, dir / "inputs");
     if (a.design.empty()) {
+      copy_inputs(a, soil, dir / "inputs");
       run_into(a, root, soil, a.overrides, dir);
       return 0;
     }
-    fs::copy_file(a.design, dir / "inputs" / fs::path(a.design).filename(),
-                  fs::copy_options::overwrite_existing);
+    const std::string results = (dir / "results.csv").string();
+    const auto row_results = [&](long run) {
+      return (dir / "rows" / std::to_string(run) / "row.csv").string();
+    };
+    if (a.collect) {
+      collect_design_results(a.design, a.factors, response_name(a.test), results, row_results);
+      std::cerr << "vp_virtual_test: design done: " << results << std::endl;
+      write_analysis(a, dir);
+      return 0;
+    }
+    if (a.row < 0) {
+      copy_inputs(a, soil, dir / "inputs");
+      fs::copy_file(a.design, dir / "inputs" / fs::path(a.design).filename(),
+                    fs::copy_options::overwrite_existing);
+      if (a.backend == "slurm" || a.jobs > 1)
+        return run_as_batch(
+            a, dir,
+            pending_design_runs(a.design, a.factors, response_name(a.test), results, row_results));
+    } else {
+      fs::create_directories(dir / "rows" / std::to_string(a.row));
+    }
     int current = 0;
     const DesignRunSummary summary = run_design(
-        a.design, a.factors, response_name(a.test), (dir / "results.csv").string(),
+        a.design, a.factors, response_name(a.test), a.row < 0 ? results : row_results(a.row),
         [&](const std::vector<PairOverride>& levels) {
           VirtualTestSoil row = soil;
           apply_pair_overrides(row, levels);
@@ -355,9 +512,11 @@ int main(int raw_argc, char** raw_argv) {
           current = run;
           std::cerr << "vp_virtual_test: design row " << run << " of " << runs
                     << (skipped ? ": already in results.csv, skipped" : "") << std::endl;
-        });
+        },
+        a.row);
     std::cerr << "vp_virtual_test: design done: " << summary.ran << " rows run, " << summary.skipped
-              << " skipped; " << (dir / "results.csv").string() << std::endl;
+              << " skipped; " << (a.row < 0 ? results : row_results(a.row)) << std::endl;
+    if (a.row < 0) write_analysis(a, dir);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "vp_virtual_test: " << e.what() << std::endl;

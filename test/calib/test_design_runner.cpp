@@ -1,6 +1,7 @@
 // Running a design row by row into a results file: actual levels, resuming after an
 // interruption, a results file vp_doe can analyse (the fit recovers the known response), and
-// damaged design and results files refused by line.
+// damaged design and results files refused by line; the rows run as separate tasks (a batch)
+// and joined into the same results file.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -108,6 +109,58 @@ std::string error_of(const std::function<void()>& f) {
     return e.what();
   }
   return "accepted";
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(DesignRunner, RowsRunAsTasksJoinIntoTheFileOfAWholeRun) {
+  TempDir dir;
+  const std::string design = (dir.path / "ccd.csv").string();
+  vp::calib::write_design_csv(
+      design, vp::calib::central_composite(2, vp::calib::CcdType::kRotatable, 3), {});
+  const std::vector<DesignFactor> factors = {
+      vp::calib::parse_design_factor("X1=soil_steel.static_friction:0.2:0.8"),
+      vp::calib::parse_design_factor("X2=soil_steel.surface_energy:0.5:2")};
+  const std::string whole = (dir.path / "whole.csv").string();
+  vp::calib::run_design(design, factors, "y", whole, response);
+
+  // Run 2 is already in the joined file (a local run cut off after it); the others run alone.
+  const std::string joined = (dir.path / "results.csv").string();
+  vp::calib::run_design(design, factors, "y", joined, response, {}, 1);
+  vp::calib::run_design(design, factors, "y", joined, response, {}, 2);
+  const auto own = [&](long run) { return (dir.path / ("row_" + std::to_string(run))).string(); };
+  const std::vector<long> runs = vp::calib::design_runs(design);
+  ASSERT_EQ(runs.size(), 11u);
+  std::vector<long> expected_pending(runs.begin() + 2, runs.end());
+  EXPECT_EQ(vp::calib::pending_design_runs(design, factors, "y", joined, own), expected_pending);
+  for (long run : expected_pending) {
+    const auto s = vp::calib::run_design(design, factors, "y", own(run), response, {}, run);
+    EXPECT_EQ(s.ran, 1);
+  }
+  EXPECT_TRUE(vp::calib::pending_design_runs(design, factors, "y", joined, own).empty());
+
+  // A task's file cut off in its row does not count, and the join refuses to write without it.
+  const std::string row5 = read_all(own(5));
+  std::ofstream(own(5), std::ios::binary) << row5.substr(0, row5.size() - 3);
+  EXPECT_EQ(vp::calib::pending_design_runs(design, factors, "y", joined, own),
+            std::vector<long>{5});
+  try {
+    vp::calib::collect_design_results(design, factors, "y", joined, own);
+    ADD_FAILURE() << "joined with a row missing";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("design runs 5 are missing"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(vp::calib::read_numeric_csv(joined, {"y"}).rows.size(), 2u);  // left as it was
+
+  std::ofstream(own(5), std::ios::binary) << row5;
+  vp::calib::collect_design_results(design, factors, "y", joined, own);
+  EXPECT_EQ(read_all(joined), read_all(whole));
+  EXPECT_THROW(vp::calib::run_design(design, factors, "y", joined, response, {}, 99),
+               std::runtime_error);
 }
 
 }  // namespace

@@ -44,8 +44,30 @@ struct DesignRunSummary {
 // column, a results file whose header differs from the one this run would write (another
 // design or factor list) or whose last row was cut off (no end of line) or does not read
 // (csv_table.hpp), and std::invalid_argument for a bad override.
+// only_run >= 0 runs that design row alone (a task of a batch, vp_batch), std::runtime_error when
+// the design has no such run.
 DesignRunSummary run_design(const std::string& design_csv, const std::vector<DesignFactor>& factors,
                             const std::string& response, const std::string& results_csv,
-                            const RowRunner& runner, const RowProgress& progress = {});
+                            const RowRunner& runner, const RowProgress& progress = {},
+                            long only_run = -1);
+
+// The design's run numbers, in the design's order.
+std::vector<long> design_runs(const std::string& design_csv);
+
+// The design's runs that have no results yet, neither in results_csv nor in their own file.
+std::vector<long> pending_design_runs(const std::string& design_csv,
+                                      const std::vector<DesignFactor>& factors,
+                                      const std::string& response, const std::string& results_csv,
+                                      const std::function<std::string(long run)>& results_of);
+
+// Joins the rows of a design run as batch tasks, each in its own results file (run_design with
+// only_run, results_of(run)), with the rows already in results_csv, into results_csv: its header,
+// then every design row in the design's order, each line as its file holds it, so the file is
+// the one a run of the whole design in one process writes. Written to a temporary file and
+// renamed. Throws std::runtime_error naming the runs whose results are missing (nothing is
+// written then) or a file whose header differs.
+void collect_design_results(const std::string& design_csv, const std::vector<DesignFactor>& factors,
+                            const std::string& response, const std::string& results_csv,
+                            const std::function<std::string(long run)>& results_of);
 
 }  // namespace vp::calib

@@ -88,6 +88,12 @@ struct ResponseSurface {
 ResponseSurface fit_response_surface(const Eigen::MatrixXd& x_coded, const Eigen::VectorXd& y,
                                      const std::vector<std::string>& factor_names, ModelKind kind);
 
+// The same fit on the columns FACTORS (coded levels) and RESPONSE of the numeric CSV file DATA
+// (csv_table.hpp); its errors are prefixed with the file's name.
+ResponseSurface fit_response_surface_csv(const std::string& data,
+                                         const std::vector<std::string>& factors,
+                                         const std::string& response, ModelKind kind);
+
 // Predicted response and its gradient with respect to the coded factors at X_CODED
 // (std::invalid_argument when its size is not the number of factors).
 double predict(const ResponseSurface& surface, const Eigen::VectorXd& x_coded);
