@@ -339,6 +339,7 @@ if(CATKIN_ENABLE_TESTING AND NOT VP_CORE_ONLY)
   add_rostest(test/ros/launch_conventions.test DEPENDENCIES vp_resolve_case)
   add_rostest(test/ros/sowing.test DEPENDENCIES vp_resolve_case)
   add_rostest(test/ros/sweep.test DEPENDENCIES vp_resolve_case)
+  add_rostest(test/ros/slurm.test DEPENDENCIES vp_resolve_case vp_virtual_test vp_doe)
   add_dependencies(tests mbd_node dem_node metrics_node vp_resolve_case test_coupled_run
                   test_inbox)
 endif()

@@ -4,9 +4,8 @@ and wedge. Stopped (SIGTERM, as a user's kill or Ctrl-C) during its second run, 
 naming that run, which is left incomplete (no metrics.json) with no node left running; started
 again, it skips the first run (untouched) and runs the other three: four run folders,
 comparison.csv with the design's header and four rows whose numbers are those of each run's own
-metrics.json, comparison.json and the plots. Started a third time after one run's metrics.json
-is removed, it runs only that one, and the run is the same run (deterministic): the same
-comparison."""
+metrics.json, comparison.json and the plots. (That a sweep started again runs only what is
+missing and gives the same runs, on the other backend too, is test/ros/test_slurm.py's.)"""
 import csv
 import json
 import math
@@ -82,9 +81,6 @@ class Sweep(unittest.TestCase):
         cls.resumed = sweep(cls.out, cls.cache)
         cls.times = {r: os.path.getmtime(os.path.join(cls.out, r, "metrics.json"))
                      for r in RUNS if os.path.isfile(os.path.join(cls.out, r, "metrics.json"))}
-        cls.rows_before = open(os.path.join(cls.out, "comparison.csv")).read()
-        os.remove(os.path.join(cls.out, "1.47_wedge", "metrics.json"))
-        cls.again = sweep(cls.out, cls.cache)
 
     def test_stopped_during_a_run_it_names_it_and_leaves_nothing_running(self):
         self.assertEqual(self.stopped_rc, 130, self.stopped_text[-3000:])
@@ -132,15 +128,6 @@ class Sweep(unittest.TestCase):
         with open(os.path.join(self.out, "comparison.json")) as f:
             self.assertEqual(len(json.load(f)["rows"]), 4)
         self.assertTrue(os.path.isfile(os.path.join(self.out, "comparison_spacing_cv.png")))
-
-    def test_a_third_start_runs_only_what_is_missing_and_gives_the_same_run(self):
-        self.assertEqual(self.again.returncode, 0, self.again.stdout[-3000:])
-        self.assertEqual(self.again.stdout.count("complete, skipped"), 3, self.again.stdout)
-        for r in ("1.11_horse_tooth", "1.11_wedge", "1.47_horse_tooth"):
-            self.assertEqual(os.path.getmtime(os.path.join(self.out, r, "metrics.json")),
-                             self.times[r], r)
-        self.assertTrue(os.path.isfile(os.path.join(self.out, "1.47_wedge", "metrics.json")))
-        self.assertEqual(open(os.path.join(self.out, "comparison.csv")).read(), self.rows_before)
 
 
 if __name__ == "__main__":

@@ -14,6 +14,16 @@ def workspace_program(name):
     raise RuntimeError("no bin/%s on CMAKE_PREFIX_PATH" % name)
 
 
+def package_program(name):
+    """lib/virtual_planter/<name> of the first workspace on CMAKE_PREFIX_PATH: the compiled
+    programs (vp_virtual_test, vp_doe, ...)."""
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(":"):
+        path = os.path.join(prefix, "lib", "virtual_planter", name)
+        if os.access(path, os.X_OK):
+            return path
+    raise RuntimeError("no lib/virtual_planter/%s on CMAKE_PREFIX_PATH" % name)
+
+
 def vp_launch_program():
     return workspace_program("vp_launch")
 
