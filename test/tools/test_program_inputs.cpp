@@ -499,6 +499,22 @@ TEST(ProgramInputs, BadCommandLinesExitTwo) {
       {py + "vp_sweep quick --speeds fast --shapes wedge",
        "vp_sweep: --speeds takes numbers (m/s)"},
       {py + "vp_sweep quick --speeds 1.11", "vp_sweep: --speeds and --shapes are required"},
+      {py + "vp_sweep quick --speeds 1.11 --shapes wedge --backend pbs",
+       "vp_sweep: --backend pbs: allowed local, slurm"},
+      {py + "vp_sweep quick --speeds 1.11 --shapes wedge --jobs 0",
+       "vp_sweep: --jobs 0: a whole number of runs at once, at least 1"},
+      {kBin + "/vp_virtual_test slip " + kSource + "/config/calib/slip_test.yaml --jobs 2",
+       "vp_virtual_test: --analyze, --backend, --jobs, --slurm-args and --wait need --design"},
+      {kBin + "/vp_virtual_test slip " + kSource +
+           "/config/calib/slip_test.yaml --design d.csv --factor "
+           "X1=soil_steel.static_friction:0.2:0.8 --backend pbs",
+       "vp_virtual_test: option --backend: 'pbs'; allowed: local, slurm"},
+      {kBin + "/vp_virtual_test slip " + kSource +
+           "/config/calib/slip_test.yaml --design d.csv --factor "
+           "X1=soil_steel.static_friction:0.2:0.8 --analyze cubic",
+       "vp_virtual_test: option --analyze: "},
+      {py + "vp_batch plan.json --backend pbs", "vp_batch: --backend pbs: allowed local, slurm"},
+      {py + "vp_batch " + dir.string() + "/none.json", "none.json: not a usable plan"},
       {py + "vp_report " + dir.string() + " --out x", "vp_report: unknown arguments --out x"},
   };
   for (const auto& k : cases) {
