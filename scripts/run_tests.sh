@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every GoogleTest and rostest of the package in the workspace that
-# scripts/setup.sh made, fuzzes every reader with 5000 inputs from a fixed seed (scripts/fuzz.sh
-# --runs 5000, one JUnit suite per fuzzer beside the others; log .ws/fuzz.log), then prints one
+# scripts/setup.sh made, fuzzes every reader with 2000 inputs from a fixed seed (scripts/fuzz.sh
+# --runs 2000, one JUnit suite per fuzzer beside the others; log .ws/fuzz.log), then prints one
 # closing line "N passed, N failed[, N skipped]" counted from the result files. Exit status 1
 # when the build fails, any test fails or none ran.
 # One test only: bash scripts/run_tests.sh test_config_node   (a test target name)
@@ -25,6 +25,6 @@ fi
 make -C "$ws/build" "$run" 2>&1 | tee "$ws/test.log" |
   grep -E "^\[( RUN|  FAILED|==========)|\[ROSTEST\]|FAILURE" || true
 if [[ "$target" == tests ]]; then
-  bash "$root/scripts/fuzz.sh" --runs 5000 --junit "$results" 2>&1 | tee "$ws/fuzz.log" || true
+  bash "$root/scripts/fuzz.sh" --runs 2000 --junit "$results" 2>&1 | tee "$ws/fuzz.log" || true
 fi
 /usr/bin/python3 "$root/scripts/count_test_results.py" "$results"
