@@ -420,7 +420,8 @@ std::string json_list(const std::vector<std::string>& items) {
 // --backend slurm or --jobs N: the rows without a response as tasks of vp_batch (on PATH, from
 // the workspace's setup.bash), the joining of results.csv (and the analysis) as its final step.
 // Replaces this process with vp_batch, whose exit status is the run's.
-int run_as_batch(const Arguments& a, const fs::path& dir, const std::vector<long>& pending) {
+int run_as_batch(const Arguments& a, const fs::path& dir, const std::vector<long>& pending,
+                 int threads) {
   const std::vector<std::string> base = task_command(a);
   std::vector<std::string> then = base;
   then.push_back("--collect");
@@ -439,10 +440,10 @@ int run_as_batch(const Arguments& a, const fs::path& dir, const std::vector<long
     exec(then, then[0] + ": cannot run");
   }
   const fs::path plan = folder / "plan.json";
-  write_text(plan,
-             "{\"name\": " + json_string("vp_virtual_test_" + a.test) +
-                 ", \"folder\": " + json_string(folder.string()) + ",\n \"tasks\": [" + tasks +
-                 "],\n \"then\": {\"name\": \"results\", \"command\": " + json_list(then) + "}}\n");
+  write_text(plan, "{\"name\": " + json_string("vp_virtual_test_" + a.test) + ", \"folder\": " +
+                       json_string(folder.string()) + ",\n \"tasks\": [" + tasks +
+                       "],\n \"then\": {\"name\": \"results\", \"command\": " + json_list(then) +
+                       "},\n \"cpus_per_task\": " + std::to_string(threads) + "}\n");
   std::vector<std::string> cmd = {"vp_batch", plan.string(),          "--backend",    a.backend,
                                   "--jobs",   std::to_string(a.jobs), "--slurm-args", a.slurm_args};
   if (a.wait) cmd.push_back("--wait");
@@ -493,7 +494,8 @@ int main(int raw_argc, char** raw_argv) {
       if (a.backend == "slurm" || a.jobs > 1)
         return run_as_batch(
             a, dir,
-            pending_design_runs(a.design, a.factors, response_name(a.test), results, row_results));
+            pending_design_runs(a.design, a.factors, response_name(a.test), results, row_results),
+            soil.threads);
     } else {
       fs::create_directories(dir / "rows" / std::to_string(a.row));
     }
