@@ -312,7 +312,8 @@ if(CATKIN_ENABLE_TESTING OR VP_CORE_ONLY)
   vp_gtest(test_program_inputs test/tools/test_program_inputs.cpp)
   target_compile_definitions(test_program_inputs PRIVATE
     VP_BIN_DIR="$<TARGET_FILE_DIR:vp_couple>")
-  add_dependencies(test_program_inputs vp_check_config vp_resolve_case vp_couple vp_virtual_test)
+  add_dependencies(test_program_inputs vp_check_config vp_resolve_case vp_couple vp_virtual_test
+                   vp_make_bed)
   vp_gtest(test_coupling test/coupling/test_coupling.cpp vp_coupling)
   vp_gtest(test_stream test/coupling/test_stream.cpp vp_coupling)
   vp_gtest(test_run_checkpoint test/coupling/test_run_checkpoint.cpp vp_coupling)
