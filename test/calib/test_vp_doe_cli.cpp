@@ -2,10 +2,13 @@
 // example (Design and Analysis of Experiments, the chemical process with three replicates), and
 // bad input exits 1 with a message naming the file, line and column.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -41,15 +44,26 @@ TEST(VpDoeCli, AnalyzePrintsTheAnovaJson) {
                                 "32\n-1,1,18\n-1,1,19\n-1,1,23\n1,1,31\n1,1,30\n1,1,29\n");
   const CliResult r = run("analyze --data " + csv + " --response y --model interaction");
   EXPECT_EQ(r.status, 0) << r.output;
-  // SS_A = 208.33, SS_B = 75.00, SS_AB = 8.33, SS_E = 31.33 on 8 df; F_A = 53.19.
-  for (const std::string& piece :
-       {std::string("{\"terms\":[{\"name\":\"X1\",\"coef\":4.166666666666666"),
-        std::string("\"ss\":208.3333333333333"), std::string("{\"name\":\"X2\","),
-        std::string("\"ss\":75,\"df\":1"), std::string("{\"name\":\"X1*X2\""),
-        std::string("\"f\":53.19148936170"), std::string("\"residual\":{\"ss\":31.33333333333333"),
-        std::string("\"df\":8}"), std::string("\"lack_of_fit\":null"),
-        std::string("\"r2\":0.90299")})
-    EXPECT_NE(r.output.find(piece), std::string::npos) << piece << " not in " << r.output;
+  // SS_A = 625/3, SS_B = 75, SS_AB = 25/3, SS_E = 94/3 on 8 df; coefficient of A 25/6,
+  // F_A = SS_A / (SS_E / 8). Compared as numbers: the last digit printed depends on the
+  // compiler's rounding (gcc -march=native and clang -O1 differ).
+  const auto number = [&](const std::string& within, const std::string& key) {
+    const std::size_t from = r.output.find(within);
+    const std::size_t at = from == std::string::npos ? from : r.output.find(key, from);
+    EXPECT_NE(at, std::string::npos) << within << " ... " << key << " not in " << r.output;
+    return at == std::string::npos ? NAN : std::strtod(r.output.c_str() + at + key.size(), nullptr);
+  };
+  EXPECT_EQ(r.output.rfind("{\"terms\":[{\"name\":\"X1\",", 0), 0u) << r.output;
+  EXPECT_NEAR(number("\"name\":\"X1\"", "\"coef\":"), 25.0 / 6.0, 1e-12);
+  EXPECT_NEAR(number("\"name\":\"X1\"", "\"ss\":"), 625.0 / 3.0, 1e-10);
+  EXPECT_NEAR(number("\"name\":\"X1\"", "\"f\":"), (625.0 / 3.0) / (94.0 / 3.0 / 8.0), 1e-9);
+  EXPECT_NEAR(number("\"name\":\"X2\"", "\"ss\":"), 75.0, 1e-10);
+  EXPECT_NEAR(number("\"name\":\"X2\"", "\"df\":"), 1.0, 0.0);
+  EXPECT_NEAR(number("\"name\":\"X1*X2\"", "\"ss\":"), 25.0 / 3.0, 1e-10);
+  EXPECT_NEAR(number("\"residual\":", "\"ss\":"), 94.0 / 3.0, 1e-10);
+  EXPECT_NEAR(number("\"residual\":", "\"df\":"), 8.0, 0.0);
+  EXPECT_NE(r.output.find("\"lack_of_fit\":null"), std::string::npos) << r.output;
+  EXPECT_NEAR(number("\"lack_of_fit\":null", "\"r2\":"), 0.902993, 1e-6);
   fs::remove(csv);
 }
 
