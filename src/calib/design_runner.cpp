@@ -160,11 +160,11 @@ DesignRunSummary run_design(const std::string& design_csv, const std::vector<Des
   for (const auto& f : factors) required.push_back(f.column);
   const CsvTable design = read_numeric_csv(design_csv, required);
   const std::vector<std::string> header = results_header(factors, response);
-  if (only_run >= 0) {
-    const std::vector<long> runs = design_runs(design_csv);
-    if (std::find(runs.begin(), runs.end(), only_run) == runs.end())
-      throw std::runtime_error(design_csv + ": the design has no run " + std::to_string(only_run));
-  }
+  const std::size_t run_column = column_index(design, "run");
+  if (only_run >= 0 && std::none_of(design.rows.begin(), design.rows.end(), [&](const auto& row) {
+        return std::lround(row[run_column]) == only_run;
+      }))
+    throw std::runtime_error(design_csv + ": the design has no run " + std::to_string(only_run));
 
   std::set<long> done;
   const std::string existing = first_line(results_csv);
