@@ -6,8 +6,13 @@
 # 2.6 s at 1.47 m/s), the same seeds at each speed (duration:= overrides).
 # Differences, and why: soil 0.15 m deep (the study's bin is 0.82 m high; the tools work 50 mm
 # deep and the deeper soil would only add cost), spheres of 4 mm radius, seeds of the reduced
-# modulus maize_dem (docs/seed_modulus.md) so that the DEM step is 3e-4 s / 15 = 2e-5 s instead
-# of the study's 9e-6 s. About 650,000 spheres in the bin; cost control as in quick.yaml.
+# modulus maize_dem (docs/seed_modulus.md) so that the DEM step is 3e-4 s / 8 = 3.75e-5 s as in
+# quick.yaml instead of the study's 9e-6 s (the seeds' limit: 0.3 of the Rayleigh step of
+# maize_dem's smallest sphere is 3.9e-5 s; the 4 mm soil's Rayleigh step is 6.9e-4 s). On the
+# 4 mm bed of config/cases/bench_planter.yaml this step against 2e-5 s changed the share's
+# draught by -3.0 and -0.9 N on two beds, whose own spread was 3.9 N, and not its depth
+# (docs/benchmarks.md, "The paper scenario"). About 667,000 spheres in the bin; cost control as
+# in quick.yaml.
 # Entry into the soil and the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
 travel: 3.75 m
@@ -33,7 +38,7 @@ mbd:
                release_point: [-0.26, 0, 0.37], joint: metering_wheel_shaft}
 dem:
   materials: package://virtual_planter/config/materials.yaml
-  time_step: 2e-5 s
+  time_step: 3.75e-5 s
   threads: 2
   skin: 1 mm
   domain_margin: 0.3 m
