@@ -196,7 +196,7 @@ DesignRunSummary run_design(const std::string& design_csv, const std::vector<Des
   summary.runs = int(design.rows.size());
   for (std::size_t r = 0; r < design.rows.size(); ++r) {
     const std::vector<double>& row = design.rows[r];
-    const long run = std::lround(row[column_index(design, "run")]);
+    const long run = std::lround(row[run_column]);
     if (only_run >= 0 && run != only_run) continue;
     if (done.count(run)) {
       ++summary.skipped;
