@@ -11,8 +11,8 @@
 # maize_dem's smallest sphere is 3.9e-5 s; the 4 mm soil's Rayleigh step is 6.9e-4 s). On the
 # 4 mm bed of config/cases/bench_planter.yaml this step against 2e-5 s changed the share's
 # draught by -3.0 and -0.9 N on two beds, whose own spread was 3.9 N, and not its depth
-# (docs/benchmarks.md, "The paper scenario"). About 667,000 spheres in the bin; cost control as
-# in quick.yaml.
+# (docs/benchmarks.md, "The paper scenario"). 664,193 spheres in the bin; cost control as in
+# quick.yaml.
 # Entry into the soil and the seed path as in quick.yaml. Format: include/virtual_planter/coupling/coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
 travel: 3.75 m
