@@ -106,6 +106,11 @@ add_library(vp_dem
   src/dem/vtk_writer.cpp
   src/dem/wall_contact_list.cpp)
 target_link_libraries(vp_dem PUBLIC vp_config Eigen3::Eigen OpenMP::OpenMP_CXX)
+# The DEM core may compute divisions and square roots for lanes that then select another value:
+# without it GCC vectorises the contact-law loops only where AVX-512 masks them (with AVX2 they
+# stayed scalar, with branches that a soil bed's mixed contacts mispredict: 3x the cost per
+# contact). No floating-point trap is ever enabled.
+target_compile_options(vp_dem PRIVATE -fno-trapping-math)
 
 add_library(vp_mbd
   src/mbd/multibody.cpp

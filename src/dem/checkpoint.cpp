@@ -12,7 +12,8 @@ namespace vp::dem {
 namespace {
 
 constexpr char kMagic[9] = "VPDEMCKP";
-constexpr std::uint32_t kVersion = 3;  // 2: several contacts per particle-wall group; 3: sleep
+constexpr std::uint32_t kVersion = 4;  // 2: several contacts per particle-wall group; 3: sleep;
+                                       // 4: no boundary split in the neighbour list
 
 void put_settings(BinaryWriter& w, const SimulationSettings& s) {
   w.put(s.domain_min);
@@ -153,7 +154,6 @@ void Simulation::write_state(BinaryWriter& w) const {
   w.put_vector(cell_start_);
   w.put_vector(neighbors_.offset);
   w.put_vector(neighbors_.partner);
-  w.put_vector(neighbors_.split);
   w.put_vector(neighbors_.history);
   w.put_vector(neighbors_.active);
   w.put_vector(neighbors_.range);
@@ -243,7 +243,6 @@ Simulation Simulation::read_state(BinaryReader& r) {
   NeighborList& nl = sim.neighbors_;
   nl.offset = r.get_vector<std::int64_t>();
   nl.partner = r.get_vector<std::int32_t>();
-  nl.split = r.get_vector<std::int64_t>();
   nl.history = r.get_vector<ContactHistory>();
   nl.active = r.get_vector<std::uint8_t>();
   nl.range = r.get_vector<std::int32_t>();

@@ -87,12 +87,10 @@ void Simulation::check_restored(const BinaryReader& r) const {
   }
   const std::size_t threads = std::size_t(settings_.threads);
   if (!needs_build_) {
-    bool ok = nl.offset.size() == n + 1 && nl.split.size() == n && evaluate_.size() == n &&
+    bool ok = nl.offset.size() == n + 1 && evaluate_.size() == n &&
               nl.range.size() == threads + 1 && nl.range.front() == 0 &&
               nl.range.back() == std::int32_t(n) &&
               std::is_sorted(nl.range.begin(), nl.range.end());
-    for (std::size_t i = 0; ok && i < n; ++i)
-      ok = nl.split[i] >= nl.offset[i] && nl.split[i] <= nl.offset[i + 1];
     if (!ok) r.fail("neighbour list does not match the particles");
     const CellGrid& g = grid_;
     if (!(g.nx >= 1 && g.ny >= 1 && g.nz >= 1 && g.count() <= (std::int64_t(1) << 26) &&

@@ -72,8 +72,12 @@ void NeighborList::build(const ParticleStore& p, const CellGrid& grid,
 void NeighborList::partition(const std::vector<std::uint8_t>& evaluate, int threads) {
   const std::int32_t n = std::int32_t(offset.size()) - 1;
   std::vector<std::int64_t> work(n + 1, 0);
-  for (std::int32_t i = 0; i < n; ++i)
-    work[i + 1] = work[i] + (evaluate[i] ? offset[i + 1] - offset[i] : 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    std::int64_t w = 0;
+    if (evaluate[i])
+      for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) w += 1 + kContactCost * active[k];
+    work[i + 1] = work[i] + w;
+  }
   // Thread ranges of about equal work (at least one particle each where possible).
   range.assign(threads + 1, n);
   range[0] = 0;
@@ -82,12 +86,6 @@ void NeighborList::partition(const std::vector<std::uint8_t>& evaluate, int thre
     range[t] = std::int32_t(std::lower_bound(work.begin(), work.end(), target) - work.begin());
     range[t] = std::max(range[t], range[t - 1]);
   }
-  split.resize(n);
-  for (int t = 0; t < threads; ++t)
-    for (std::int32_t i = range[t]; i < range[t + 1]; ++i) {
-      const auto first = partner.begin() + offset[i], last = partner.begin() + offset[i + 1];
-      split[i] = std::lower_bound(first, last, range[t + 1]) - partner.begin();
-    }
 }
 
 void NeighborList::take_history(const NeighborList& old,

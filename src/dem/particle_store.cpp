@@ -24,30 +24,32 @@ void ParticleStore::push_back(const Vec3& x, const Vec3& v, const Vec3& w, doubl
 
 namespace {
 template <typename T>
-void gather(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old) {
-  std::vector<T> out(new_to_old.size());
-  for (std::size_t k = 0; k < new_to_old.size(); ++k) out[k] = a[new_to_old[k]];
+void gather(std::vector<T>& a, const std::vector<std::int32_t>& new_to_old, int threads) {
+  const std::int64_t n = std::int64_t(new_to_old.size());
+  std::vector<T> out(n);
+#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 4096)
+  for (std::int64_t k = 0; k < n; ++k) out[k] = a[new_to_old[k]];
   a.swap(out);
 }
 }  // namespace
 
-void ParticleStore::permute(const std::vector<std::int32_t>& new_to_old) {
-  gather(position, new_to_old);
-  gather(velocity, new_to_old);
-  gather(omega, new_to_old);
-  gather(force, new_to_old);
-  gather(torque, new_to_old);
-  gather(radius, new_to_old);
-  gather(mass, new_to_old);
-  gather(inv_mass, new_to_old);
-  gather(inv_inertia, new_to_old);
-  gather(material, new_to_old);
-  gather(id, new_to_old);
-  gather(clump, new_to_old);
-  gather(body_offset, new_to_old);
-  gather(awake, new_to_old);
-  gather(rest_time, new_to_old);
-  gather(rest_anchor, new_to_old);
+void ParticleStore::permute(const std::vector<std::int32_t>& new_to_old, int threads) {
+  gather(position, new_to_old, threads);
+  gather(velocity, new_to_old, threads);
+  gather(omega, new_to_old, threads);
+  gather(force, new_to_old, threads);
+  gather(torque, new_to_old, threads);
+  gather(radius, new_to_old, threads);
+  gather(mass, new_to_old, threads);
+  gather(inv_mass, new_to_old, threads);
+  gather(inv_inertia, new_to_old, threads);
+  gather(material, new_to_old, threads);
+  gather(id, new_to_old, threads);
+  gather(clump, new_to_old, threads);
+  gather(body_offset, new_to_old, threads);
+  gather(awake, new_to_old, threads);
+  gather(rest_time, new_to_old, threads);
+  gather(rest_anchor, new_to_old, threads);
 }
 
 }  // namespace vp::dem

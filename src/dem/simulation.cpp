@@ -109,6 +109,7 @@ Simulation::Simulation(const MaterialTable& materials, const SimulationSettings&
   }
   n_materials_ = materials_.size();
   batches_.resize(2 * s.threads);
+  staged_.resize(s.threads);
   coefficients_.resize(n_materials_ * n_materials_);
   for (int a = 0; a < n_materials_; ++a)
     for (int b = 0; b < n_materials_; ++b)
@@ -307,7 +308,7 @@ void Simulation::rebuild() {
   retired_ += retiring_count_;
   retiring_count_ = 0;
   retiring_.clear();
-  particles_.permute(new_to_old);
+  particles_.permute(new_to_old, settings_.threads);
   index_clump_members();
 
   NeighborList old_neighbors = std::move(neighbors_);
@@ -359,7 +360,7 @@ void Simulation::rebuild_walls(double drift) {
   ++wall_builds_;
 }
 
-void Simulation::process_pairs(ContactBatch& b, ContactModel model) {
+void Simulation::process_pairs(ContactBatch& b, ContactModel model, int t) {
   if (b.count == 0) return;
   const double* x = coordinates(particles_.position);
   const double* v = coordinates(particles_.velocity);
@@ -416,16 +417,22 @@ void Simulation::process_pairs(ContactBatch& b, ContactModel model) {
     }
   evaluate_contacts(coefficients_, model, settings_.time_step, b);
   ParticleStore& p = particles_;
+  const std::int32_t own_end = neighbors_.range[t + 1];
+  std::vector<StagedForce>& staged = staged_[t];
   for (int m = 0; m < count; ++m) {
-    const Vec3 n(b.nx[m], b.ny[m], b.nz[m]), t(b.tx[m], b.ty[m], b.tz[m]),
+    const Vec3 n(b.nx[m], b.ny[m], b.nz[m]), tf(b.tx[m], b.ty[m], b.tz[m]),
         roll(b.rx[m], b.ry[m], b.rz[m]);
-    const Vec3 force = b.fn[m] * n + t;
-    const Vec3 nxt = n.cross(t);
+    const Vec3 force = b.fn[m] * n + tf;
+    const Vec3 nxt = n.cross(tf);
     const std::int32_t i = b.i[m], j = b.j[m];
     p.force[i] += force;
-    p.force[j] -= force;
     p.torque[i] += roll - b.arm_i[m] * nxt;
-    p.torque[j] -= roll + b.arm_j[m] * nxt;
+    if (j < own_end) {
+      p.force[j] -= force;
+      p.torque[j] -= roll + b.arm_j[m] * nxt;
+    } else {
+      staged.push_back({j, -force, -(roll + b.arm_j[m] * nxt)});
+    }
     ContactHistory& h = neighbors_.history[b.k[m]];
     h.shear = Vec3(b.sx[m], b.sy[m], b.sz[m]);
     h.delta_max = b.delta_max[m];
@@ -433,20 +440,18 @@ void Simulation::process_pairs(ContactBatch& b, ContactModel model) {
   b.count = 0;
 }
 
-void Simulation::pair_contacts(std::int32_t first, std::int32_t last, bool boundary,
-                               ContactBatch& hm, ContactBatch& ee) {
+void Simulation::pair_contacts(int t, ContactBatch& hm, ContactBatch& ee) {
   const ParticleStore& p = particles_;
   NeighborList& nl = neighbors_;
   const double* x = coordinates(p.position);
   const double* rad = p.radius.data();
   const std::uint8_t* awake = p.awake.data();
-  for (std::int32_t i = first; i < last; ++i) {
+  staged_[t].clear();
+  for (std::int32_t i = nl.range[t]; i < nl.range[t + 1]; ++i) {
     if (!evaluate_[i]) continue;  // asleep among sleepers
-    const std::int64_t k0 = boundary ? nl.split[i] : nl.offset[i];
-    const std::int64_t k1 = boundary ? nl.offset[i + 1] : nl.split[i];
     const int mi = p.material[i] * n_materials_;
     const bool i_awake = awake[i];
-    for (std::int64_t k = k0; k < k1; ++k) {
+    for (std::int64_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
       const std::int32_t j = nl.partner[k];
       if (!i_awake && !awake[j]) continue;  // two sleepers: nothing changes
       const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1],
@@ -465,11 +470,22 @@ void Simulation::pair_contacts(std::int32_t first, std::int32_t last, bool bound
       b.pair[m] = pc;
       b.fresh[m] = !was;
       if (b.count == ContactBatch::kCapacity)
-        process_pairs(b, eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin);
+        process_pairs(b, eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin, t);
     }
   }
-  process_pairs(hm, ContactModel::kHertzMindlin);
-  process_pairs(ee, ContactModel::kEepa);
+  process_pairs(hm, ContactModel::kHertzMindlin, t);
+  process_pairs(ee, ContactModel::kEepa, t);
+}
+
+void Simulation::apply_staged(int t) {
+  ParticleStore& p = particles_;
+  const std::int32_t first = neighbors_.range[t], last = neighbors_.range[t + 1];
+  for (int s = 0; s < t; ++s)
+    for (const StagedForce& f : staged_[s])
+      if (f.j >= first && f.j < last) {
+        p.force[f.j] += f.force;
+        p.torque[f.j] += f.torque;
+      }
 }
 
 void Simulation::gather_wall(std::int64_t gi, ContactBatch& hm, ContactBatch& ee, Vec3* impulse,
@@ -569,19 +585,15 @@ void Simulation::compute_forces(bool accumulate) {
   std::vector<Vec3>& angular = angular_scratch_;
   impulse.assign(threads * nb, Vec3::Zero());
   angular.assign(threads * nb, Vec3::Zero());
-  const NeighborList& nl = neighbors_;
-  const std::int32_t n = std::int32_t(particles_.size());
   // Work is split into `threads` ranges whatever the team size: a small system runs them one
   // after the other on one thread (no barrier costs), with the same summation order.
 #pragma omp parallel num_threads(threads) if (parallel_)
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
-    for (int t = me; t < threads; t += team)
-      pair_contacts(nl.range[t], nl.range[t + 1], false, batches_[2 * t], batches_[2 * t + 1]);
+    for (int t = me; t < threads; t += team) pair_contacts(t, batches_[2 * t], batches_[2 * t + 1]);
 #pragma omp barrier
-#pragma omp single
-    pair_contacts(0, n, true, batches_[0], batches_[1]);
     for (int t = me; t < threads; t += team) {
+      apply_staged(t);
       ContactBatch& hm = batches_[2 * t];
       ContactBatch& ee = batches_[2 * t + 1];
       Vec3* imp = impulse.data() + t * nb;  // data(): empty without walls or wall candidates

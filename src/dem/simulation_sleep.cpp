@@ -179,6 +179,7 @@ void Simulation::refresh_evaluation() {
       }
   }
   neighbors_.partition(evaluate_, settings_.threads);
+  walls_.split_ranges(neighbors_.range);
 }
 
 RetiredParticles Simulation::retire_sleeping(double x_max) {

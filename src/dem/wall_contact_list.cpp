@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <tuple>
 
 #include "virtual_planter/dem/closest_point_triangle.hpp"
@@ -14,11 +15,23 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
                             const std::vector<std::int32_t>& particle_range) {
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
-  std::vector<std::array<std::int32_t, 3>> hits;  // (particle, body, triangle)
-  for (std::int32_t b = 0; b < std::int32_t(bodies.size()); ++b) {
-    const MeshBody& body = bodies[b];
-    for (std::int32_t t = 0; t < std::int32_t(body.mesh.triangles.size()); ++t) {
-      const auto& tri = body.mesh.triangles[t];
+  // Triangles of all bodies as one index range: body b holds [first_triangle[b], ...[b + 1]).
+  std::vector<std::int64_t> first_triangle(bodies.size() + 1, 0);
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    first_triangle[b + 1] = first_triangle[b] + std::int64_t(bodies[b].mesh.triangles.size());
+  const std::int64_t total = first_triangle.back();
+  // The threads take contiguous blocks of triangles; their hits are joined and sorted below,
+  // so the list is the same for any thread count.
+  const int threads = std::max(1, int(particle_range.size()) - 1);
+  std::vector<std::vector<std::array<std::int32_t, 3>>> found(threads);  // (particle, body, tri)
+#pragma omp parallel for schedule(static) num_threads(threads) if (total >= 64)
+  for (int t = 0; t < threads; ++t) {
+    std::int32_t b = 0;
+    for (std::int64_t f = total * t / threads; f < total * (t + 1) / threads; ++f) {
+      while (f >= first_triangle[b + 1]) ++b;
+      const MeshBody& body = bodies[b];
+      const std::int32_t tr = std::int32_t(f - first_triangle[b]);
+      const auto& tri = body.mesh.triangles[tr];
       const Vec3& va = body.world_vertices[tri[0]];
       const Vec3& vb = body.world_vertices[tri[1]];
       const Vec3& vc = body.world_vertices[tri[2]];
@@ -28,6 +41,11 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
       const Vec3 hi = va.cwiseMax(vb).cwiseMax(vc).array() + margin;
       const Vec3 glo = g.origin, ghi = g.origin + g.cell * Vec3(g.nx, g.ny, g.nz);
       if ((lo.array() > ghi.array()).any() || (hi.array() < glo.array()).any()) continue;
+      // A centre farther from the triangle's plane than its reach is farther from the triangle
+      // (a cheap test before the closest point; none for a degenerate triangle).
+      const Vec3 cross = (vb - va).cross(vc - va);
+      const double area2 = cross.norm();
+      const Vec3 normal = area2 > 0.0 ? Vec3(cross / area2) : Vec3::Zero();
       const int x0 = g.clamp_coord(lo.x(), g.origin.x(), g.nx);
       const int x1 = g.clamp_coord(hi.x(), g.origin.x(), g.nx);
       const int y0 = g.clamp_coord(lo.y(), g.origin.y(), g.ny);
@@ -40,12 +58,15 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
           for (std::int64_t k = cell_start[base + z0]; k < cell_start[base + z1 + 1]; ++k) {
             const Vec3& x = p.position[k];
             const double reach = p.radius[k] + skin;
+            if (std::abs((x - va).dot(normal)) >= reach) continue;
             if ((closest_point_on_triangle(x, va, vb, vc).point - x).squaredNorm() < reach * reach)
-              hits.push_back({std::int32_t(k), b, t});
+              found[t].push_back({std::int32_t(k), b, tr});
           }
         }
     }
   }
+  std::vector<std::array<std::int32_t, 3>> hits;
+  for (const auto& f : found) hits.insert(hits.end(), f.begin(), f.end());
   std::sort(hits.begin(), hits.end());
   groups.clear();
   triangles.resize(hits.size());
@@ -56,6 +77,10 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
     groups.back().last = std::int64_t(k) + 1;
   }
   count_candidates();
+  split_ranges(particle_range);
+}
+
+void WallContactList::split_ranges(const std::vector<std::int32_t>& particle_range) {
   range.resize(particle_range.size());
   for (std::size_t t = 0; t < particle_range.size(); ++t)
     range[t] = std::lower_bound(groups.begin(), groups.end(), particle_range[t],

@@ -143,9 +143,9 @@ TEST(Checkpoint, BadFilesAreRefused) {
   write_all(bad, flipped);
   EXPECT_EQ(load_error(bad), bad + ": checkpoint is corrupt (checksum mismatch)");
   std::string other_version = good;
-  other_version[8] = 4;
+  other_version[8] = 5;
   write_all(bad, other_version);
-  EXPECT_EQ(load_error(bad), bad + ": checkpoint format version 4, this program reads version 3");
+  EXPECT_EQ(load_error(bad), bad + ": checkpoint format version 5, this program reads version 4");
   EXPECT_EQ(load_error(bad + ".missing"),
             bad + ".missing: cannot open the checkpoint (missing or unreadable)");
   std::remove(path.c_str());

@@ -5,8 +5,9 @@
 //
 // For OpenMP without atomics, particles are split into contiguous thread ranges; the entries of
 // i whose partner lies beyond i's range are "boundary" entries (a suffix of i's list, since
-// partners are ascending) and are computed after the parallel part, in a fixed order, so forces
-// are summed in the same order on every run with the same thread count.
+// partners are ascending): the thread of i computes them and stages the partner's force, which
+// the partner's thread adds after the others (Simulation::apply_staged), so forces are summed in
+// the same order on every run with the same thread count.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +22,6 @@ namespace vp::dem {
 struct NeighborList {
   std::vector<std::int64_t> offset;     // size n + 1
   std::vector<std::int32_t> partner;    // j > i, ascending within each i
-  std::vector<std::int64_t> split;      // first boundary entry of i
   std::vector<ContactHistory> history;  // valid where active
   std::vector<std::uint8_t> active;     // 1: the pair overlapped at the last evaluation
   std::vector<std::int32_t> range;      // thread t owns particles [range[t], range[t+1])
@@ -31,9 +31,11 @@ struct NeighborList {
   void build(const ParticleStore& p, const CellGrid& grid,
              const std::vector<std::int64_t>& cell_start, double skin, int threads);
 
-  // Thread ranges of about equal numbers of the entries that are evaluated (those of particles
-  // with evaluate[i] != 0; build() calls it with every particle evaluated), and the split of
-  // every list at its range's end.
+  // Thread ranges of about equal work over the entries that are evaluated (those of particles
+  // with evaluate[i] != 0; build() calls it with every particle evaluated): an entry costs 1,
+  // and kContactCost more where its pair overlapped at the last evaluation (the gather, the
+  // contact law and the scatter; measured on the planter-in-soil case, docs/benchmarks.md).
+  static constexpr std::int64_t kContactCost = 10;
   void partition(const std::vector<std::uint8_t>& evaluate, int threads);
 
   // Copies the history of `old` (built on the previous slot order) onto the pairs of this list;

@@ -35,7 +35,8 @@ struct ParticleStore {
   void push_back(const Vec3& x, const Vec3& v, const Vec3& w, double r, double m, int mat,
                  std::int64_t pid);
   // Keeps slots new_to_old[0..n) in that order (n <= size()); other particles are dropped.
-  void permute(const std::vector<std::int32_t>& new_to_old);
+  // On `threads` OpenMP threads (same result on any).
+  void permute(const std::vector<std::int32_t>& new_to_old, int threads = 1);
 };
 
 }  // namespace vp::dem

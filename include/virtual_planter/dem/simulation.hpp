@@ -188,12 +188,15 @@ class Simulation {
   // Contact forces into the (zeroed) force and torque arrays; with `accumulate` (a real step,
   // not the initial evaluation) the wall impulses of one step are added to the bodies' windows.
   void compute_forces(bool accumulate);
-  // Pairs of particles [first, last): the parallel part of their lists, or with `boundary`
-  // the boundary suffixes. Overlapping pairs go to the batch of their model.
-  void pair_contacts(std::int32_t first, std::int32_t last, bool boundary, ContactBatch& hm,
-                     ContactBatch& ee);
-  // Geometry, contact law and scatter of a batch of overlapping pairs.
-  void process_pairs(ContactBatch& b, ContactModel model);
+  // The pairs of thread range t's particles (neighbor_list.hpp): overlapping pairs go to the
+  // batch of their model. A boundary pair's force on its partner, which another range owns, is
+  // staged in staged_[t] instead (apply_staged).
+  void pair_contacts(int t, ContactBatch& hm, ContactBatch& ee);
+  // Geometry, contact law and scatter of a batch of overlapping pairs of range t.
+  void process_pairs(ContactBatch& b, ContactModel model, int t);
+  // Adds the staged boundary forces on range t's particles, in the order of the ranges that
+  // staged them and of their entries (the same order on every run with the same thread count).
+  void apply_staged(int t);
   // The contacts of wall group g (wall_contact_list.hpp) into the batches; scratch: this
   // thread's max_candidates hits.
   void gather_wall(std::int64_t g, ContactBatch& hm, ContactBatch& ee, Vec3* impulse,
@@ -245,6 +248,12 @@ class Simulation {
   std::vector<ContactBatch> batches_;                    // two per thread: Hertz-Mindlin, EEPA
   std::vector<Vec3> impulse_scratch_, angular_scratch_;  // [thread * bodies + body]
   std::vector<WallHit> wall_scratch_;                    // [thread * max_candidates]
+  // A boundary pair's force and torque on partner j (N, N m), staged by the thread of i.
+  struct StagedForce {
+    std::int32_t j;
+    Vec3 force, torque;
+  };
+  std::vector<std::vector<StagedForce>> staged_;  // [thread], in entry order
   int n_materials_ = 0;
   ParticleStore particles_;
   ClumpStore clumps_;

@@ -83,6 +83,9 @@ struct WallContactList {
              const std::vector<std::int32_t>& particle_range);
   // Sets max_candidates from the groups (build() does; a loaded list needs it).
   void count_candidates();
+  // range from the neighbour list's thread ranges of particles (build() does; so must every
+  // new partition: a thread adds the forces of its own particles only, Simulation::apply_staged).
+  void split_ranges(const std::vector<std::int32_t>& particle_range);
   // Contacts of the same particle-body pair in `old` (old slots: new_to_old).
   void take_history(const WallContactList& old, const std::vector<std::int32_t>& new_to_old);
 };
