@@ -2,9 +2,10 @@
 // file whose frame and checksum are right but whose contents are not (a writer's bug, a file of
 // another build, a fuzzer's input) is refused with a DemError instead of indexing out of range
 // in the next step. Checked: every array's length against the particles, clumps and bodies it
-// belongs to, and every index into them (materials, clumps, members, partners, triangles,
-// vertices, cells, thread ranges); a list that the next step rebuilds (needs_build_) may be of
-// the previous build, whose particles are a prefix of the present ones.
+// belongs to, every index into them (materials, clumps, members, partners, triangles,
+// vertices, cells, thread ranges) and the counters that the next step adds to; a list that the next
+// step rebuilds (needs_build_) may be of the previous build, whose particles are a prefix of the
+// present ones.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -45,6 +46,15 @@ void Simulation::check_restored(const BinaryReader& r) const {
     if (len != n) r.fail("particle arrays of different lengths");
   if (n > std::size_t(INT32_MAX)) r.fail("particle count " + std::to_string(n));
   if (retiring_.size() > n) r.fail("retiring flags beyond the particles");
+  // Counters: the next rebuild adds to lost_ and retired_, so they must be counts, not any int64.
+  constexpr std::int64_t kCountMax = std::int64_t(1) << 53;
+  for (std::int64_t v : {next_id_, lost_, retired_, steps_, builds_, wall_builds_})
+    if (v < 0 || v >= kCountMax)
+      r.fail("a counter (particle ids, lost, retired, steps or builds) " + std::to_string(v) +
+             " is not in [0, 2^53)");
+  if (retiring_count_ < 0 || std::size_t(retiring_count_) > n)
+    r.fail("retiring count " + std::to_string(retiring_count_) + " is not in [0, " +
+           std::to_string(n) + "]");
   if (!all_within(p.material, 0, n_materials_))
     r.fail("a particle's material index is beyond the " + std::to_string(n_materials_) +
            " materials");
