@@ -8,12 +8,12 @@ namespace vp::dem {
 
 namespace {
 
-// Calls f(j) for every particle j > i of the 27 cells around i's cell, in ascending cell order
-// (so j ascends).
+// Calls f(first, last) for the slot ranges of the 27 cells around i's cell that can hold a
+// partner j > i: a column of three cells along z is one contiguous range (cells are numbered
+// z fastest), the columns in ascending order (so j ascends).
 template <typename F>
-void for_each_candidate(const ParticleStore& p, const CellGrid& g,
-                        const std::vector<std::int64_t>& cell_start, std::int32_t i, F&& f) {
-  const Vec3& x = p.position[i];
+void for_each_candidate_range(const Vec3& x, const CellGrid& g,
+                              const std::vector<std::int64_t>& cell_start, std::int32_t i, F&& f) {
   const int cx = g.clamp_coord(x.x(), g.origin.x(), g.nx);
   const int cy = g.clamp_coord(x.y(), g.origin.y(), g.ny);
   const int cz = g.clamp_coord(x.z(), g.origin.z(), g.nz);
@@ -21,9 +21,8 @@ void for_each_candidate(const ParticleStore& p, const CellGrid& g,
     for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, g.ny - 1); ++iy) {
       const std::int64_t base = (std::int64_t(ix) * g.ny + iy) * g.nz;
       const std::int64_t c0 = base + std::max(cz - 1, 0), c1 = base + std::min(cz + 1, g.nz - 1);
-      for (std::int64_t k = std::max<std::int64_t>(cell_start[c0], i + 1); k < cell_start[c1 + 1];
-           ++k)
-        f(std::int32_t(k));
+      const std::int64_t first = std::max<std::int64_t>(cell_start[c0], i + 1);
+      if (first < cell_start[c1 + 1]) f(std::int32_t(first), std::int32_t(cell_start[c1 + 1]));
     }
 }
 
@@ -32,48 +31,68 @@ void for_each_candidate(const ParticleStore& p, const CellGrid& g,
 void NeighborList::build(const ParticleStore& p, const CellGrid& grid,
                          const std::vector<std::int64_t>& cell_start, double skin, int threads) {
   const std::int32_t n = std::int32_t(p.size());
+  const double* pos = p.position.empty() ? nullptr : p.position.front().data();
+  const double* rad = p.radius.data();
+  const bool clumps =
+      std::any_of(p.clump.begin(), p.clump.end(), [](std::int32_t c) { return c >= 0; });
   std::vector<std::int32_t> count(n, 0);
-  // Spheres of one clump never touch each other: they are one rigid body.
-  auto close = [&](std::int32_t i, std::int32_t j) {
-    const double cut = p.radius[i] + p.radius[j] + skin;
-    return (p.position[i] - p.position[j]).squaredNorm() < cut * cut &&
-           (p.clump[i] < 0 || p.clump[i] != p.clump[j]);
-  };
-  // One pass over the candidates: each of `threads` contiguous ranges of particles collects
-  // its partners in order, then the ranges are joined (the same list as two passes, for half
-  // the distance checks).
+  // Each of `threads` contiguous ranges of particles collects its partners in order, then the
+  // ranges are joined. The candidates of a cell are gathered once for all its particles, and
+  // every candidate beyond i is written and kept where it is close: one loop without a branch
+  // on the distance (which a bed's mix of neighbours and non-neighbours mispredicts).
   std::vector<std::vector<std::int32_t>> found(threads);
+  std::vector<std::int64_t> used(threads, 0);
   auto first_of = [&](int t) { return std::int32_t(std::int64_t(n) * t / threads); };
 #pragma omp parallel num_threads(threads) if (n >= 4096)
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
     for (int t = me; t < threads; t += team) {
       std::vector<std::int32_t>& buf = found[t];
+      buf.resize(8 * std::size_t(first_of(t + 1) - first_of(t)) + 64);
+      std::int64_t end = 0;
       for (std::int32_t i = first_of(t); i < first_of(t + 1); ++i) {
-        const std::size_t before = buf.size();
-        for_each_candidate(p, grid, cell_start, i, [&](std::int32_t j) {
-          if (close(i, j)) buf.push_back(j);
-        });
-        count[i] = std::int32_t(buf.size() - before);
+        const std::int64_t before = end;
+        const double xi = pos[3 * i], yi = pos[3 * i + 1], zi = pos[3 * i + 2], ri = rad[i];
+        for_each_candidate_range(p.position[i], grid, cell_start, i,
+                                 [&](std::int32_t first, std::int32_t last) {
+                                   if (buf.size() < std::size_t(end + last - first))
+                                     buf.resize(2 * buf.size() + (last - first));
+                                   std::int32_t* out = buf.data() + end;
+                                   std::int64_t kept = 0;
+                                   for (std::int32_t j = first; j < last; ++j) {
+                                     const double dx = xi - pos[3 * j], dy = yi - pos[3 * j + 1],
+                                                  dz = zi - pos[3 * j + 2];
+                                     const double cut = ri + rad[j] + skin;
+                                     out[kept] = j;
+                                     kept += dx * dx + dy * dy + dz * dz < cut * cut;
+                                   }
+                                   end += kept;
+                                 });
+        // Spheres of one clump never touch each other: they are one rigid body.
+        if (clumps && p.clump[i] >= 0)
+          end = std::remove_if(buf.begin() + before, buf.begin() + end,
+                               [&](std::int32_t j) { return p.clump[j] == p.clump[i]; }) -
+                buf.begin();
+        count[i] = std::int32_t(end - before);
       }
+      used[t] = end;
     }
   }
   offset.assign(n + 1, 0);
   for (std::int32_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i];
   partner.resize(offset[n]);
   for (int t = 0; t < threads; ++t)
-    std::copy(found[t].begin(), found[t].end(), partner.begin() + offset[first_of(t)]);
+    std::copy(found[t].begin(), found[t].begin() + used[t], partner.begin() + offset[first_of(t)]);
   history.resize(partner.size());
   active.assign(partner.size(), 0);
-
-  partition(std::vector<std::uint8_t>(n, 1), threads);
 }
 
-void NeighborList::partition(const std::vector<std::uint8_t>& evaluate, int threads) {
+void NeighborList::partition(const std::vector<std::uint8_t>& evaluate,
+                             const std::vector<std::int64_t>& extra, int threads) {
   const std::int32_t n = std::int32_t(offset.size()) - 1;
   std::vector<std::int64_t> work(n + 1, 0);
   for (std::int32_t i = 0; i < n; ++i) {
-    std::int64_t w = 0;
+    std::int64_t w = extra[i];
     if (evaluate[i])
       for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) w += 1 + kContactCost * active[k];
     work[i + 1] = work[i] + w;

@@ -346,8 +346,9 @@ void Simulation::mark_wall_build(double drift) {
 void Simulation::build_wall_list(double drift, const std::vector<std::int32_t>& new_to_old) {
   WallContactList old_walls = std::move(walls_);
   walls_ = WallContactList{};
-  walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, drift, neighbors_.range);
+  walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, drift, settings_.threads);
   walls_.take_history(old_walls, new_to_old);
+  walls_.split_ranges(neighbors_.range);  // rebuild() splits again on its new partition
   wall_scratch_.resize(settings_.threads * walls_.max_candidates);
   mark_wall_build(drift);
   wall_build_drift_ = drift;
@@ -370,40 +371,61 @@ void Simulation::process_pairs(ContactBatch& b, ContactModel model, int t) {
   const double* inv_inertia = particles_.inv_inertia.data();
   const ContactHistory* hist = neighbors_.history.data();
   const int count = b.count;
-  // Geometry and kinematics of every pair (vectorised gather).
+  // The states of both particles of every pair (indexed loads), then the geometry and
+  // kinematics from them (one SIMD loop: the square root and the divisions run on full
+  // vectors).
   for (int m = 0; m < count; ++m) {
     const std::int64_t i = b.i[m], j = b.j[m];
-    const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1],
-                 dz = x[3 * i + 2] - x[3 * j + 2];
-    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double nx = dx / r, ny = dy / r, nz = dz / r;
-    const double rsum = rad[i] + rad[j];
-    const double delta = rsum - r;
-    const double cri = rad[i] - 0.5 * delta, crj = rad[j] - 0.5 * delta;
-    // Contact-point velocity v_i - v_j - (cri w_i + crj w_j) x n.
-    const double ax = cri * w[3 * i] + crj * w[3 * j], ay = cri * w[3 * i + 1] + crj * w[3 * j + 1],
-                 az = cri * w[3 * i + 2] + crj * w[3 * j + 2];
-    b.vx[m] = v[3 * i] - v[3 * j] - (ay * nz - az * ny);
-    b.vy[m] = v[3 * i + 1] - v[3 * j + 1] - (az * nx - ax * nz);
-    b.vz[m] = v[3 * i + 2] - v[3 * j + 2] - (ax * ny - ay * nx);
-    b.wx[m] = w[3 * i] - w[3 * j];
-    b.wy[m] = w[3 * i + 1] - w[3 * j + 1];
-    b.wz[m] = w[3 * i + 2] - w[3 * j + 2];
-    b.nx[m] = nx;
-    b.ny[m] = ny;
-    b.nz[m] = nz;
-    b.delta[m] = delta;
-    b.r_eff[m] = rad[i] * rad[j] / rsum;
-    b.m_eff[m] = mass[i] * mass[j] / (mass[i] + mass[j]);
-    b.i_eff[m] = 1.0 / (inv_inertia[i] + inv_inertia[j]);
-    b.arm_i[m] = cri;
-    b.arm_j[m] = crj;
+    b.nx[m] = x[3 * i] - x[3 * j];
+    b.ny[m] = x[3 * i + 1] - x[3 * j + 1];
+    b.nz[m] = x[3 * i + 2] - x[3 * j + 2];
+    b.vx[m] = v[3 * i] - v[3 * j];
+    b.vy[m] = v[3 * i + 1] - v[3 * j + 1];
+    b.vz[m] = v[3 * i + 2] - v[3 * j + 2];
+    b.wx[m] = w[3 * i];
+    b.wy[m] = w[3 * i + 1];
+    b.wz[m] = w[3 * i + 2];
+    b.w2x[m] = w[3 * j];
+    b.w2y[m] = w[3 * j + 1];
+    b.w2z[m] = w[3 * j + 2];
+    b.arm_i[m] = rad[i];
+    b.arm_j[m] = rad[j];
+    b.m_eff[m] = mass[i];
+    b.m2[m] = mass[j];
+    b.i_eff[m] = inv_inertia[i];
+    b.i2[m] = inv_inertia[j];
     const bool fresh = b.fresh[m];
     const ContactHistory& h = hist[b.k[m]];
     b.sx[m] = fresh ? 0.0 : h.shear.x();
     b.sy[m] = fresh ? 0.0 : h.shear.y();
     b.sz[m] = fresh ? 0.0 : h.shear.z();
     b.delta_max[m] = fresh ? 0.0 : h.delta_max;
+  }
+  for (int m = 0; m < count; ++m) {
+    const double dx = b.nx[m], dy = b.ny[m], dz = b.nz[m];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double nx = dx / r, ny = dy / r, nz = dz / r;
+    const double ri = b.arm_i[m], rj = b.arm_j[m], rsum = ri + rj;
+    const double delta = rsum - r;
+    const double cri = ri - 0.5 * delta, crj = rj - 0.5 * delta;
+    // Contact-point velocity v_i - v_j - (cri w_i + crj w_j) x n.
+    const double ax = cri * b.wx[m] + crj * b.w2x[m], ay = cri * b.wy[m] + crj * b.w2y[m],
+                 az = cri * b.wz[m] + crj * b.w2z[m];
+    b.vx[m] -= ay * nz - az * ny;
+    b.vy[m] -= az * nx - ax * nz;
+    b.vz[m] -= ax * ny - ay * nx;
+    b.wx[m] -= b.w2x[m];
+    b.wy[m] -= b.w2y[m];
+    b.wz[m] -= b.w2z[m];
+    b.nx[m] = nx;
+    b.ny[m] = ny;
+    b.nz[m] = nz;
+    b.delta[m] = delta;
+    b.r_eff[m] = ri * rj / rsum;
+    b.m_eff[m] = b.m_eff[m] * b.m2[m] / (b.m_eff[m] + b.m2[m]);
+    b.i_eff[m] = 1.0 / (b.i_eff[m] + b.i2[m]);
+    b.arm_i[m] = cri;
+    b.arm_j[m] = crj;
   }
   // A clump member rotates with its clump: its rolling cap uses the clump's inertia about the
   // axis of the relative rolling rotation (contact_law.hpp).
@@ -460,15 +482,17 @@ void Simulation::pair_contacts(int t, ContactBatch& hm, ContactBatch& ee) {
       const bool touch = dx * dx + dy * dy + dz * dz < rsum * rsum;
       const bool was = nl.active[k];
       nl.active[k] = touch;
-      if (!touch) continue;
+      // Every entry is written to the next slot of its batch, which it keeps where the pair
+      // touches: no branch on the contact, which a bed's mix of pairs mispredicts.
       const int pc = mi + p.material[j];
       ContactBatch& b = eepa_pair_[pc] ? ee : hm;
-      const int m = b.count++;
+      const int m = b.count;
       b.i[m] = i;
       b.j[m] = j;
       b.k[m] = k;
       b.pair[m] = pc;
       b.fresh[m] = !was;
+      b.count = m + touch;
       if (b.count == ContactBatch::kCapacity)
         process_pairs(b, eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin, t);
     }
@@ -590,12 +614,12 @@ void Simulation::compute_forces(bool accumulate) {
 #pragma omp parallel num_threads(threads) if (parallel_)
   {
     const int team = omp_get_num_threads(), me = omp_get_thread_num();
-    for (int t = me; t < threads; t += team) pair_contacts(t, batches_[2 * t], batches_[2 * t + 1]);
-#pragma omp barrier
+    // A thread's pairs and wall contacts (forces on its own particles, and on partners beyond
+    // its range staged), balanced together by the partition; then the staged forces.
     for (int t = me; t < threads; t += team) {
-      apply_staged(t);
       ContactBatch& hm = batches_[2 * t];
       ContactBatch& ee = batches_[2 * t + 1];
+      pair_contacts(t, hm, ee);
       Vec3* imp = impulse.data() + t * nb;  // data(): empty without walls or wall candidates
       Vec3* ang = angular.data() + t * nb;
       WallHit* scratch = wall_scratch_.data() + t * walls_.max_candidates;
@@ -604,6 +628,8 @@ void Simulation::compute_forces(bool accumulate) {
       scatter_walls(hm, ContactModel::kHertzMindlin, imp, ang);
       scatter_walls(ee, ContactModel::kEepa, imp, ang);
     }
+#pragma omp barrier
+    for (int t = me; t < threads; t += team) apply_staged(t);
   }
   if (!accumulate) return;
   const double dt = settings_.time_step;

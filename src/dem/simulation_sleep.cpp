@@ -178,7 +178,13 @@ void Simulation::refresh_evaluation() {
         break;
       }
   }
-  neighbors_.partition(evaluate_, settings_.threads);
+  // A wall group of an awake particle (gather_wall) costs about kWallGroupCost list entries
+  // (measured on the planter-in-soil case, docs/benchmarks.md).
+  constexpr std::int64_t kWallGroupCost = 16;
+  std::vector<std::int64_t> wall_work(n, 0);
+  for (const WallContactList::Group& g : walls_.groups)
+    if (p.awake[g.particle]) wall_work[g.particle] += kWallGroupCost;
+  neighbors_.partition(evaluate_, wall_work, settings_.threads);
   walls_.split_ranges(neighbors_.range);
 }
 

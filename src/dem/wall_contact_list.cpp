@@ -11,8 +11,7 @@ namespace vp::dem {
 
 void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>& bodies,
                             const CellGrid& g, const std::vector<std::int64_t>& cell_start,
-                            double skin, double drift,
-                            const std::vector<std::int32_t>& particle_range) {
+                            double skin, double drift, int threads) {
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   // Triangles of all bodies as one index range: body b holds [first_triangle[b], ...[b + 1]).
@@ -22,7 +21,6 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
   const std::int64_t total = first_triangle.back();
   // The threads take contiguous blocks of triangles; their hits are joined and sorted below,
   // so the list is the same for any thread count.
-  const int threads = std::max(1, int(particle_range.size()) - 1);
   std::vector<std::vector<std::array<std::int32_t, 3>>> found(threads);  // (particle, body, tri)
 #pragma omp parallel for schedule(static) num_threads(threads) if (total >= 64)
   for (int t = 0; t < threads; ++t) {
@@ -77,7 +75,6 @@ void WallContactList::build(const ParticleStore& p, const std::vector<MeshBody>&
     groups.back().last = std::int64_t(k) + 1;
   }
   count_candidates();
-  split_ranges(particle_range);
 }
 
 void WallContactList::split_ranges(const std::vector<std::int32_t>& particle_range) {

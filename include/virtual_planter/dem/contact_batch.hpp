@@ -39,6 +39,10 @@ struct ContactBatch {
   alignas(64) std::uint8_t fresh[kCapacity];              // 1: new contact, history starts at 0
   alignas(64) double arm_i[kCapacity], arm_j[kCapacity];  // contact-point distance from centres
   alignas(64) double cx[kCapacity], cy[kCapacity], cz[kCapacity];  // wall contact point
+  // Sphere pairs: partner j's omega (rad/s), mass (kg) and inverse moment of inertia
+  // (1/(kg m^2)), loaded before the pair geometry is computed from them.
+  alignas(64) double w2x[kCapacity], w2y[kCapacity], w2z[kCapacity];
+  alignas(64) double m2[kCapacity], i2[kCapacity];
 };
 
 }  // namespace vp::dem

@@ -27,16 +27,19 @@ struct NeighborList {
   std::vector<std::int32_t> range;      // thread t owns particles [range[t], range[t+1])
 
   // Lists every pair of `p` (already sorted by cell; cell_start is the CSR of particles per
-  // cell) closer than r_i + r_j + skin, and splits the particles into `threads` ranges.
+  // cell) closer than r_i + r_j + skin, every entry inactive, on `threads` threads; partition()
+  // then makes the thread ranges.
   void build(const ParticleStore& p, const CellGrid& grid,
              const std::vector<std::int64_t>& cell_start, double skin, int threads);
 
   // Thread ranges of about equal work over the entries that are evaluated (those of particles
-  // with evaluate[i] != 0; build() calls it with every particle evaluated): an entry costs 1,
-  // and kContactCost more where its pair overlapped at the last evaluation (the gather, the
-  // contact law and the scatter; measured on the planter-in-soil case, docs/benchmarks.md).
-  static constexpr std::int64_t kContactCost = 10;
-  void partition(const std::vector<std::uint8_t>& evaluate, int threads);
+  // with evaluate[i] != 0): an entry costs 1, and kContactCost more where its pair overlapped at
+  // the last evaluation (the gather, the contact law and the scatter); particle i adds
+  // extra[i] (its wall contacts, Simulation::refresh_evaluation). Costs measured on the
+  // planter-in-soil case (docs/benchmarks.md).
+  static constexpr std::int64_t kContactCost = 4;
+  void partition(const std::vector<std::uint8_t>& evaluate, const std::vector<std::int64_t>& extra,
+                 int threads);
 
   // Copies the history of `old` (built on the previous slot order) onto the pairs of this list;
   // new_to_old maps this list's slots to the old slots. A pair found under the other particle

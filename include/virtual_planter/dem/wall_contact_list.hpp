@@ -75,16 +75,15 @@ struct WallContactList {
   std::vector<std::int64_t> range;      // thread t owns groups [range[t], range[t+1])
   std::int64_t max_candidates = 0;      // largest last - first over the groups
 
-  // `particle_range` are the neighbour list's thread ranges of particles; `grid` and
-  // `cell_start` sort the particles by their cells at the last neighbour build, which they have
-  // left by at most `drift` (m) since.
+  // On `threads` threads (the same list on any); `grid` and `cell_start` sort the particles by
+  // their cells at the last neighbour build, which they have left by at most `drift` (m) since.
+  // The thread ranges are split_ranges()'s.
   void build(const ParticleStore& p, const std::vector<MeshBody>& bodies, const CellGrid& grid,
-             const std::vector<std::int64_t>& cell_start, double skin, double drift,
-             const std::vector<std::int32_t>& particle_range);
+             const std::vector<std::int64_t>& cell_start, double skin, double drift, int threads);
   // Sets max_candidates from the groups (build() does; a loaded list needs it).
   void count_candidates();
-  // range from the neighbour list's thread ranges of particles (build() does; so must every
-  // new partition: a thread adds the forces of its own particles only, Simulation::apply_staged).
+  // range from the neighbour list's thread ranges of particles (after every build and every new
+  // partition: a thread adds the forces of its own particles only, Simulation::apply_staged).
   void split_ranges(const std::vector<std::int32_t>& particle_range);
   // Contacts of the same particle-body pair in `old` (old slots: new_to_old).
   void take_history(const WallContactList& old, const std::vector<std::int32_t>& new_to_old);
