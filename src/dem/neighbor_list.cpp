@@ -91,12 +91,14 @@ void NeighborList::partition(const std::vector<std::uint8_t>& evaluate,
                              const std::vector<std::int64_t>& extra, int threads) {
   const std::int32_t n = std::int32_t(offset.size()) - 1;
   std::vector<std::int64_t> work(n + 1, 0);
+#pragma omp parallel for schedule(static) num_threads(threads) if (n >= 4096)
   for (std::int32_t i = 0; i < n; ++i) {
     std::int64_t w = extra[i];
     if (evaluate[i])
       for (std::int64_t k = offset[i]; k < offset[i + 1]; ++k) w += 1 + kContactCost * active[k];
-    work[i + 1] = work[i] + w;
+    work[i + 1] = w;
   }
+  for (std::int32_t i = 0; i < n; ++i) work[i + 1] += work[i];
   // Thread ranges of about equal work (at least one particle each where possible).
   range.assign(threads + 1, n);
   range[0] = 0;

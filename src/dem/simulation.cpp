@@ -286,6 +286,7 @@ void Simulation::rebuild() {
   };
   for (std::size_t c = 0; c < clumps_.size(); ++c)
     if (clumps_.alive[c] && !in_domain(clumps_.position[c])) clumps_.alive[c] = 0;
+#pragma omp parallel for schedule(static) num_threads(settings_.threads) if (n >= 4096)
   for (std::int32_t i = 0; i < n; ++i) {
     const Vec3& x = particles_.position[i];
     const std::int32_t c = particles_.clump[i];
@@ -482,17 +483,15 @@ void Simulation::pair_contacts(int t, ContactBatch& hm, ContactBatch& ee) {
       const bool touch = dx * dx + dy * dy + dz * dz < rsum * rsum;
       const bool was = nl.active[k];
       nl.active[k] = touch;
-      // Every entry is written to the next slot of its batch, which it keeps where the pair
-      // touches: no branch on the contact, which a bed's mix of pairs mispredicts.
+      if (!touch) continue;
       const int pc = mi + p.material[j];
       ContactBatch& b = eepa_pair_[pc] ? ee : hm;
-      const int m = b.count;
+      const int m = b.count++;
       b.i[m] = i;
       b.j[m] = j;
       b.k[m] = k;
       b.pair[m] = pc;
       b.fresh[m] = !was;
-      b.count = m + touch;
       if (b.count == ContactBatch::kCapacity)
         process_pairs(b, eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin, t);
     }
