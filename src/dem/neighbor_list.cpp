@@ -8,22 +8,27 @@ namespace vp::dem {
 
 namespace {
 
-// Calls f(first, last) for the slot ranges of the 27 cells around i's cell that can hold a
-// partner j > i: a column of three cells along z is one contiguous range (cells are numbered
-// z fastest), the columns in ascending order (so j ascends).
-template <typename F>
-void for_each_candidate_range(const Vec3& x, const CellGrid& g,
-                              const std::vector<std::int64_t>& cell_start, std::int32_t i, F&& f) {
+// The slot ranges [first, last) of the 27 cells around i's cell that can hold a partner j > i,
+// in ascending order (so j ascends): a column of three cells along z is one contiguous range
+// (cells are numbered z fastest). Returns how many (at most 9).
+struct SlotRange {
+  std::int32_t first, last;
+};
+int candidate_ranges(const Vec3& x, const CellGrid& g, const std::vector<std::int64_t>& cell_start,
+                     std::int32_t i, SlotRange* out) {
   const int cx = g.clamp_coord(x.x(), g.origin.x(), g.nx);
   const int cy = g.clamp_coord(x.y(), g.origin.y(), g.ny);
   const int cz = g.clamp_coord(x.z(), g.origin.z(), g.nz);
+  int count = 0;
   for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, g.nx - 1); ++ix)
     for (int iy = std::max(cy - 1, 0); iy <= std::min(cy + 1, g.ny - 1); ++iy) {
       const std::int64_t base = (std::int64_t(ix) * g.ny + iy) * g.nz;
       const std::int64_t c0 = base + std::max(cz - 1, 0), c1 = base + std::min(cz + 1, g.nz - 1);
       const std::int64_t first = std::max<std::int64_t>(cell_start[c0], i + 1);
-      if (first < cell_start[c1 + 1]) f(std::int32_t(first), std::int32_t(cell_start[c1 + 1]));
+      if (first < cell_start[c1 + 1])
+        out[count++] = {std::int32_t(first), std::int32_t(cell_start[c1 + 1])};
     }
+  return count;
 }
 
 }  // namespace
@@ -37,9 +42,8 @@ void NeighborList::build(const ParticleStore& p, const CellGrid& grid,
       std::any_of(p.clump.begin(), p.clump.end(), [](std::int32_t c) { return c >= 0; });
   std::vector<std::int32_t> count(n, 0);
   // Each of `threads` contiguous ranges of particles collects its partners in order, then the
-  // ranges are joined. The candidates of a cell are gathered once for all its particles, and
-  // every candidate beyond i is written and kept where it is close: one loop without a branch
-  // on the distance (which a bed's mix of neighbours and non-neighbours mispredicts).
+  // ranges are joined. Every candidate is written and kept where it is close: no branch on the
+  // distance, which a bed's mix of neighbours and non-neighbours mispredicts.
   std::vector<std::vector<std::int32_t>> found(threads);
   std::vector<std::int64_t> used(threads, 0);
   auto first_of = [&](int t) { return std::int32_t(std::int64_t(n) * t / threads); };
@@ -51,29 +55,28 @@ void NeighborList::build(const ParticleStore& p, const CellGrid& grid,
       buf.resize(8 * std::size_t(first_of(t + 1) - first_of(t)) + 64);
       std::int64_t end = 0;
       for (std::int32_t i = first_of(t); i < first_of(t + 1); ++i) {
-        const std::int64_t before = end;
+        SlotRange ranges[9];
+        const int nr = candidate_ranges(p.position[i], grid, cell_start, i, ranges);
+        std::int64_t candidates = 0;
+        for (int r = 0; r < nr; ++r) candidates += ranges[r].last - ranges[r].first;
+        if (buf.size() < std::size_t(end + candidates)) buf.resize(2 * buf.size() + candidates);
+        std::int32_t* const out = buf.data() + end;
         const double xi = pos[3 * i], yi = pos[3 * i + 1], zi = pos[3 * i + 2], ri = rad[i];
-        for_each_candidate_range(p.position[i], grid, cell_start, i,
-                                 [&](std::int32_t first, std::int32_t last) {
-                                   if (buf.size() < std::size_t(end + last - first))
-                                     buf.resize(2 * buf.size() + (last - first));
-                                   std::int32_t* out = buf.data() + end;
-                                   std::int64_t kept = 0;
-                                   for (std::int32_t j = first; j < last; ++j) {
-                                     const double dx = xi - pos[3 * j], dy = yi - pos[3 * j + 1],
-                                                  dz = zi - pos[3 * j + 2];
-                                     const double cut = ri + rad[j] + skin;
-                                     out[kept] = j;
-                                     kept += dx * dx + dy * dy + dz * dz < cut * cut;
-                                   }
-                                   end += kept;
-                                 });
+        std::int64_t kept = 0;
+        for (int r = 0; r < nr; ++r)
+          for (std::int32_t j = ranges[r].first; j < ranges[r].last; ++j) {
+            const double dx = xi - pos[3 * j], dy = yi - pos[3 * j + 1], dz = zi - pos[3 * j + 2];
+            const double cut = ri + rad[j] + skin;
+            out[kept] = j;
+            kept += dx * dx + dy * dy + dz * dz < cut * cut;
+          }
         // Spheres of one clump never touch each other: they are one rigid body.
         if (clumps && p.clump[i] >= 0)
-          end = std::remove_if(buf.begin() + before, buf.begin() + end,
-                               [&](std::int32_t j) { return p.clump[j] == p.clump[i]; }) -
-                buf.begin();
-        count[i] = std::int32_t(end - before);
+          kept = std::remove_if(out, out + kept,
+                                [&](std::int32_t j) { return p.clump[j] == p.clump[i]; }) -
+                 out;
+        count[i] = std::int32_t(kept);
+        end += kept;
       }
       used[t] = end;
     }

@@ -470,6 +470,10 @@ void Simulation::pair_contacts(int t, ContactBatch& hm, ContactBatch& ee) {
   const double* rad = p.radius.data();
   const std::uint8_t* awake = p.awake.data();
   staged_[t].clear();
+  // Every entry is written to the next slot of its batch, which it keeps where the pair
+  // touches: no branch on the contact, which a bed's mix of pairs mispredicts. The batch
+  // counts stay in registers (nh, ne) between the flushes.
+  int nh = hm.count, ne = ee.count;
   for (std::int32_t i = nl.range[t]; i < nl.range[t + 1]; ++i) {
     if (!evaluate_[i]) continue;  // asleep among sleepers
     const int mi = p.material[i] * n_materials_;
@@ -480,22 +484,34 @@ void Simulation::pair_contacts(int t, ContactBatch& hm, ContactBatch& ee) {
       const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1],
                    dz = x[3 * i + 2] - x[3 * j + 2];
       const double rsum = rad[i] + rad[j];
-      const bool touch = dx * dx + dy * dy + dz * dz < rsum * rsum;
+      const int touch = dx * dx + dy * dy + dz * dz < rsum * rsum;
       const bool was = nl.active[k];
-      nl.active[k] = touch;
-      if (!touch) continue;
+      nl.active[k] = std::uint8_t(touch);
       const int pc = mi + p.material[j];
-      ContactBatch& b = eepa_pair_[pc] ? ee : hm;
-      const int m = b.count++;
+      const int eepa = eepa_pair_[pc];
+      ContactBatch& b = eepa ? ee : hm;
+      const int m = eepa ? ne : nh;
       b.i[m] = i;
       b.j[m] = j;
       b.k[m] = k;
       b.pair[m] = pc;
       b.fresh[m] = !was;
-      if (b.count == ContactBatch::kCapacity)
-        process_pairs(b, eepa_pair_[pc] ? ContactModel::kEepa : ContactModel::kHertzMindlin, t);
+      ne += eepa & touch;
+      nh += (1 - eepa) & touch;
+      if (ne == ContactBatch::kCapacity) {
+        ee.count = ne;
+        process_pairs(ee, ContactModel::kEepa, t);
+        ne = 0;
+      }
+      if (nh == ContactBatch::kCapacity) {
+        hm.count = nh;
+        process_pairs(hm, ContactModel::kHertzMindlin, t);
+        nh = 0;
+      }
     }
   }
+  hm.count = nh;
+  ee.count = ne;
   process_pairs(hm, ContactModel::kHertzMindlin, t);
   process_pairs(ee, ContactModel::kEepa, t);
 }
