@@ -235,7 +235,8 @@ class Simulation {
   // The sleep check of sleep_settings.hpp (every check_interval steps); then, when some
   // particle changed, refresh_evaluation().
   void update_sleep();
-  // evaluate_[i]: particle i or one of its partners is awake; and the thread ranges on it.
+  // evaluate_[i]: particle i or one of its partners is awake; and the thread ranges on it
+  // (NeighborList::partition, with the wall groups of awake particles as extra work).
   void refresh_evaluation();
   void sum_clump_forces();
   void update_members(std::size_t c);
