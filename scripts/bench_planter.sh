@@ -14,7 +14,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 rounds=${1:-3}
-[[ $rounds =~ ^[1-9][0-9]*$ ]] || { echo "bench_planter: ROUNDS must be a positive integer, got '$rounds'" >&2; exit 2; }
+[[ $rounds =~ ^[1-9][0-9]*$ ]] ||
+  { echo "bench_planter: ROUNDS must be a positive integer, got '$rounds'" >&2; exit 2; }
 lib="$root/.ws/devel/lib/virtual_planter"
 [[ -x "$lib/vp_couple" && -x "$lib/vp_dem_bench" ]] ||
   { echo "bench_planter: build first (bash scripts/setup.sh build)" >&2; exit 1; }
@@ -39,7 +40,8 @@ echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d
 for r in $(seq "$rounds"); do
   echo "== round $r of $rounds: vp_dem_bench --threads 2 --model eepa"
   "$lib/vp_dem_bench" --threads 2 --model eepa | tee "$work/bench.$r.txt"
-  grep -E '^[0-9.e+]+ particle-steps/s$' "$work/bench.$r.txt" | awk '{print $1}' >> "$work/rate.bench"
+  grep -E '^[0-9.e+]+ particle-steps/s$' "$work/bench.$r.txt" | awk '{print $1}' \
+    >> "$work/rate.bench"
   echo "== round $r of $rounds: vp_couple config/cases/bench_planter.yaml"
   couple planter "$lib/vp_couple"
   if [[ -n "$base" ]]; then
@@ -51,12 +53,17 @@ best() { sort -g | tail -n 1; }
 bench=$(best < "$work/rate.bench")
 planter=$(best < "$work/rate.planter")
 echo "== summary (best of $rounds rounds each)"
-echo "rounds: EEPA bench $(paste -sd' ' "$work/rate.bench"); planter $(paste -sd' ' "$work/rate.planter")"
-awk -v p="$planter" -v b="$bench" 'BEGIN{printf "planter in EEPA soil %.4g particle-steps/s, EEPA bench %.4g: ratio %.2f (required 0.5)\n", p, b, p/b}'
+echo "rounds: EEPA bench $(paste -sd' ' "$work/rate.bench");" \
+  "planter $(paste -sd' ' "$work/rate.planter")"
+awk -v p="$planter" -v b="$bench" 'BEGIN{
+  printf "planter in EEPA soil %.4g particle-steps/s, EEPA bench %.4g: ratio %.2f (required 0.5)\n",
+    p, b, p / b}'
 if [[ -n "$base" ]]; then
   old=$(best < "$work/rate.baseline")
   echo "rounds: baseline $(paste -sd' ' "$work/rate.baseline")"
-  awk -v p="$planter" -v o="$old" -v b="$bench" 'BEGIN{printf "baseline %.4g particle-steps/s (ratio to the bench %.2f); new / baseline %.3f\n", o, o/b, p/o}'
+  awk -v p="$planter" -v o="$old" -v b="$bench" 'BEGIN{
+    printf "baseline %.4g particle-steps/s (ratio to the bench %.2f); new / baseline %.3f\n",
+      o, o / b, p / o}'
   if cmp -s "$work/planter/coupling.csv" "$work/baseline/coupling.csv"; then
     echo "coupling.csv of the last round: identical to the baseline's"
   else
