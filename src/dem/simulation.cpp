@@ -349,7 +349,6 @@ void Simulation::build_wall_list(double drift, const std::vector<std::int32_t>& 
   walls_ = WallContactList{};
   walls_.build(particles_, bodies_, grid_, cell_start_, settings_.skin, drift, settings_.threads);
   walls_.take_history(old_walls, new_to_old);
-  walls_.split_ranges(neighbors_.range);  // rebuild() splits again on its new partition
   wall_scratch_.resize(settings_.threads * walls_.max_candidates);
   mark_wall_build(drift);
   wall_build_drift_ = drift;
@@ -359,6 +358,7 @@ void Simulation::rebuild_walls(double drift) {
   std::vector<std::int32_t> same(particles_.size());
   for (std::size_t i = 0; i < same.size(); ++i) same[i] = std::int32_t(i);
   build_wall_list(drift, same);
+  walls_.split_ranges(neighbors_.range);  // rebuild() splits in refresh_evaluation instead
   ++wall_builds_;
 }
 
@@ -374,7 +374,8 @@ void Simulation::process_pairs(ContactBatch& b, ContactModel model, int t) {
   const int count = b.count;
   // The states of both particles of every pair (indexed loads), then the geometry and
   // kinematics from them (one SIMD loop: the square root and the divisions run on full
-  // vectors).
+  // vectors). Until the second loop, arm_i / arm_j hold the radii, m_eff and i_eff particle
+  // i's mass and inverse moment of inertia, wx..wz i's omega.
   for (int m = 0; m < count; ++m) {
     const std::int64_t i = b.i[m], j = b.j[m];
     b.nx[m] = x[3 * i] - x[3 * j];

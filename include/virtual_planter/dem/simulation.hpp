@@ -182,6 +182,7 @@ class Simulation {
   void rebuild_walls(double drift);
   // The wall contact list anew, the particles `drift` m from the grid's positions and at slots
   // new_to_old of the previous list (its histories are carried over); then mark_wall_build.
+  // The caller splits it into thread ranges (WallContactList::split_ranges).
   void build_wall_list(double drift, const std::vector<std::int32_t>& new_to_old);
   // After a wall list build: each body's vertices and slack (mesh_body.hpp) as of now.
   void mark_wall_build(double drift);
