@@ -333,6 +333,8 @@ if(CATKIN_ENABLE_TESTING AND NOT VP_CORE_ONLY)
   vp_gtest(test_messages test/ros/test_messages.cpp ${catkin_LIBRARIES})
   target_include_directories(test_messages PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_messages ${PROJECT_NAME}_generate_messages_cpp)
+  vp_gtest(test_frame_x test/ros/test_frame_x.cpp vp_ros ${catkin_LIBRARIES})
+  target_include_directories(test_frame_x PRIVATE ${catkin_INCLUDE_DIRS})
 
   # rostests: each .test file starts its own master; the nodes are built with `make tests`.
   find_package(rostest REQUIRED)

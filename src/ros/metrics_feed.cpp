@@ -15,13 +15,18 @@ FrameX frame_x(const tf2::BufferCore& tf, const std::string& frame, const ros::T
   // To tf2 a zero stamp asks for the newest transform; a message of the run's first instant
   // (the soil cloud at t = 0) precedes every transform of the run.
   if (!latest && stamp.isZero()) return {std::nullopt, true};
+  const ros::Time at = latest ? ros::Time(0) : stamp;
   try {
-    return {
-        tf.lookupTransform("world", frame, latest ? ros::Time(0) : stamp).transform.translation.x};
+    return {tf.lookupTransform("world", frame, at).transform.translation.x};
   } catch (const tf2::ExtrapolationException&) {
-    // Into the future (not yet) or into the past (before the first): the newest one tells.
+    // Into the future (not yet) or into the past (before the first): the newest one tells. The
+    // listener's thread may have added the stamp's transforms between the two lookups, so once
+    // the newest is past the stamp the stamp is looked up again: only then is a failure final.
     try {
-      return {std::nullopt, tf.lookupTransform("world", frame, ros::Time(0)).header.stamp > stamp};
+      if (tf.lookupTransform("world", frame, ros::Time(0)).header.stamp <= stamp) return {};
+      return {tf.lookupTransform("world", frame, at).transform.translation.x};
+    } catch (const tf2::ExtrapolationException&) {
+      return {std::nullopt, true};
     } catch (const tf2::TransformException&) {
     }
     return {};
