@@ -10,7 +10,7 @@
 # Frames: x forward = travel, y left, z up, soil surface z = 0 (REP-103).
 
 planter:
-  density: 7850 kg/m^3          # steel, all parts (study: all parts steel); solid parts
+  density: 7850 kg/m^3          # steel, all parts (study: all parts steel); solid but the press wheel
   sowing_depth: 50 mm           # share tip below the soil surface with the hanger on its stop
   traction_frame:               # a box; wheels are not modelled
     origin_height: 450 mm       # frame origin above the soil surface
@@ -68,9 +68,10 @@ planter:
     arm_thickness: 10 mm        # each of the two fork plates
     arm_height: 40 mm
     fork_gap: 5 mm
-    joint_range: [-20 deg, 25 deg]
+    joint_range: [-5 deg, 25 deg]  # the stop keeps the wheel near the surface before the soil
     diameter: 260 mm            # study
-    width: 50 mm
+    width: 150 mm               # wider than the share (120 mm): rolls over the covered furrow
+    rim_thickness: 4 mm         # a drum of steel sheet (rim, two side plates): its mass 6.9 kg
     sinkage: 0 mm               # wheel bottom on the soil surface in the working pose
     segments: 64
   coverer_link:                 # assumed: the study's pair press-wheel arm - coverer, as a four-bar's

@@ -210,13 +210,13 @@
     <child link="press_wheel_arm"/>
     <origin xyz="-0.3 0 -0.05" rpy="0 0.0478100645 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.34906585" upper="0.436332313" effort="10000" velocity="10"/>
+    <limit lower="-0.0872664626" upper="0.436332313" effort="10000" velocity="10"/>
   </joint>
   <link name="press_wheel_arm">
     <inertial>
       <origin xyz="-0.119142119 0 -0.0911326542" rpy="0 0 0"/>
-      <mass value="1.8840076"/>
-      <inertia ixx="0.00769774715" ixy="0" ixz="-0.0066974637" iyy="0.0143812564" iyz="0" izz="0.0113307274"/>
+      <mass value="1.88399637"/>
+      <inertia ixx="0.0190016729" ixy="0" ixz="-0.00669742378" iyy="0.0143811707" iyz="0" izz="0.0226346315"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -237,8 +237,8 @@
   <link name="press_wheel">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="20.8054892"/>
-      <inertia ixx="0.092096563" ixy="0" ixz="0" iyy="0.175524189" iyz="0" izz="0.092096563"/>
+      <mass value="6.90910966"/>
+      <inertia ixx="0.0670912603" ixy="0" ixz="0" iyy="0.0866624446" iyz="0" izz="0.0670912603"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

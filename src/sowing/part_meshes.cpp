@@ -100,6 +100,11 @@ TriangleMesh merge_meshes(const TriangleMesh& a, const TriangleMesh& b) {
   return m;
 }
 
+TriangleMesh inverted_mesh(TriangleMesh m) {
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  return m;
+}
+
 double share_half_width(const FurrowerGeometry& f, double u) {
   const double half = 0.5 * f.share_width;
   if (u >= f.side_length) return half;
@@ -248,7 +253,11 @@ std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const Plante
                              {p.arm_length, p.arm_thickness, p.arm_height});
   };
   parts.push_back({"press_wheel_arm", merge_meshes(plate(1.0), plate(-1.0))});
-  parts.push_back({"press_wheel", disc_mesh(p.diameter, p.width, p.segments)});
+  const TriangleMesh wheel = disc_mesh(p.diameter, p.width, p.segments);
+  parts.push_back(
+      {"press_wheel", wheel,
+       merge_meshes(wheel, inverted_mesh(disc_mesh(p.diameter - 2.0 * p.rim_thickness,
+                                                   p.width - 2.0 * p.rim_thickness, p.segments)))});
   const CovererLinkGeometry& k = g.coverer_link;
   parts.push_back({"coverer_link", box_mesh({-layout.coverer_link_length - 0.5 * k.height,
                                              -0.5 * k.width, -0.5 * k.height},
@@ -257,7 +266,10 @@ std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const Plante
   parts.push_back({"seed_tube",
                    tube_mesh({-t.inlet_u, 0.0, t.inlet_height}, {-t.outlet_u, 0.0, t.outlet_height},
                              0.5 * t.inner_diameter, 0.5 * t.inner_diameter + t.wall, t.segments)});
-  for (PartMesh& part : parts) part.mesh = rounded_for_stl(part.mesh);
+  for (PartMesh& part : parts) {
+    part.mesh = rounded_for_stl(part.mesh);
+    part.solid = rounded_for_stl(part.solid);
+  }
   return parts;
 }
 

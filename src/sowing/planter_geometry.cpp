@@ -243,6 +243,10 @@ PlanterLayout compute_layout(const PlanterGeometry& g, const Fail& fail) {
          "must lie on the rear beam, x in [" + mm(-g.rear_beam.length) + ", 0]");
   if (p.lower_limit >= 0.0 || p.upper_limit <= 0.0)
     fail("press_wheel", "joint_range", "must contain 0 (the working pose) strictly inside");
+  if (2.0 * p.rim_thickness >= std::min(p.width, 0.5 * p.diameter))
+    fail("press_wheel", "rim_thickness",
+         mm(p.rim_thickness) + " must be under half the width " + mm(p.width) +
+             " and a quarter of the diameter " + mm(p.diameter) + " (the wheel is a drum)");
   if (0.5 * p.diameter + kClearance > p.arm_length)
     fail("press_wheel", "diameter",
          mm(p.diameter) + " is larger than twice arm_length " + mm(p.arm_length) + " (less " +
@@ -453,6 +457,7 @@ PlanterGeometry read_geometry(const ConfigNode& pl) {
   pg.upper_limit = pr[1];
   pg.diameter = length(p, "diameter", Range::closed(0.05, 1.5));
   pg.width = length(p, "width", Range::closed(0.005, 0.5));
+  pg.rim_thickness = length(p, "rim_thickness", Range::closed(0.0005, 0.05));
   pg.sinkage = length(p, "sinkage", Range::closed(0.0, 0.1));
   pg.segments = segments(p, "segments");
 

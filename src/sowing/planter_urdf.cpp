@@ -24,11 +24,12 @@ const Eigen::Vector3d kAxisX = Eigen::Vector3d::UnitX();
 const Eigen::Vector3d kAxisY = Eigen::Vector3d::UnitY();
 
 void write_link(std::ostringstream& out, const PartMesh& part, double density) {
-  const double mass = density * dem::mesh_volume(part.mesh);
+  const dem::TriangleMesh& solid = part.solid.triangles.empty() ? part.mesh : part.solid;
+  const double mass = density * dem::mesh_volume(solid);
   // Round-off residue (a symmetric part's zero centroid offsets and products of inertia come
   // out near 1e-17) is written as 0: below 1e-12 m, or 1e-12 of the inertia's trace.
-  Eigen::Vector3d com = dem::mesh_centroid(part.mesh);
-  Eigen::Matrix3d inertia = dem::mesh_inertia_about_centroid(part.mesh, density);
+  Eigen::Vector3d com = dem::mesh_centroid(solid);
+  Eigen::Matrix3d inertia = dem::mesh_inertia_about_centroid(solid, density);
   for (int i = 0; i < 3; ++i)
     if (std::abs(com[i]) < 1e-12) com[i] = 0.0;
   const double small = 1e-12 * inertia.trace();

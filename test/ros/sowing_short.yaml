@@ -1,7 +1,8 @@
 # The CI-sized sowing scenario of test/ros/sowing.test: config/scenarios/quick.yaml on a 2.2 m
 # bin, 80 mm deep, for 1.9 s, the meter releasing two seeds only: both go through the tube into
 # the furrow, the discs cover them and the press wheel rolls over them, so metrics_node sees
-# all four events of each. Format: coupled_case.hpp.
+# each covered and compacted (events t2-t4; t1 when it rests before the discs reach it).
+# Format: coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
 duration: 1.9 s
 checkpoint_interval: 0.3 s  # so that sowing.test can kill the run and resume it

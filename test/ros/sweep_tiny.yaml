@@ -1,8 +1,8 @@
 # The tiny sowing case of test/ros/sweep.test (vp_sweep): test/ros/sowing_short.yaml on a
-# 1.4 m bin for 1.2 s, two seeds: both at rest in the furrow and covered by the end (t1, t2:
+# 1.4 m bin for 1.3 s, two seeds: both at rest in the furrow and covered by the end (t1, t2:
 # spacing and covering figures), not yet compacted. Format: coupled_case.hpp.
 urdf: package://virtual_planter/urdf/planter.urdf
-duration: 1.2 s
+duration: 1.3 s
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
   joints:

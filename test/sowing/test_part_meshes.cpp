@@ -12,6 +12,7 @@
 #include "virtual_planter/sowing/planter_geometry.hpp"
 
 using vp::dem::mesh_closed_and_oriented_problem;
+using vp::dem::mesh_inertia_about_centroid;
 using vp::dem::mesh_volume;
 using vp::dem::TriangleMesh;
 using namespace vp::sowing;
@@ -170,7 +171,22 @@ TEST(PartMeshes, EveryPartIsAClosedSolidOfItsAnalyticVolume) {
     expect_solid(p.mesh, p.name);
     ASSERT_TRUE(analytic.count(p.name));
     EXPECT_NEAR(mesh_volume(p.mesh) / analytic.at(p.name), 1.0, 0.02);
+    EXPECT_EQ(p.solid.triangles.empty(), p.name != "press_wheel");
   }
+  // The press wheel is a drum: its solid is the cylinder less the cavity inside its rim and side
+  // plates, and its moment about the axle (y) that of the two cylinders, 1/2 rho pi r^4 w each.
+  const PressWheelGeometry& w = g.press_wheel;
+  const PartMesh& wheel = parts[10];
+  ASSERT_EQ(wheel.name, "press_wheel");
+  const double t = w.rim_thickness, r_out = 0.5 * w.diameter, r_in = r_out - t;
+  EXPECT_NEAR(mesh_volume(wheel.solid) /
+                  (cylinder_volume(w.diameter, w.width, w.segments) -
+                   cylinder_volume(w.diameter - 2.0 * t, w.width - 2.0 * t, w.segments)),
+              1.0, 1e-6);
+  const double i_drum = 0.5 * g.density * M_PI *
+                        (std::pow(r_out, 4) * w.width - std::pow(r_in, 4) * (w.width - 2.0 * t));
+  EXPECT_NEAR(mesh_inertia_about_centroid(wheel.solid, g.density)(1, 1) / i_drum, 1.0, 0.01);
+  EXPECT_LT(mesh_volume(wheel.solid), 0.2 * mesh_volume(wheel.mesh));
   // The share alone: the lofted chords lie inside the curved sides, so the mesh is a little
   // smaller than the analytic solid, by far less than 2 %.
   const double v_share = share_volume(f);

@@ -39,7 +39,7 @@ TEST(PlanterMultibody, LoopMakesTheDiscsFollowThePressWheel) {
   // coverer's and the arm's pivots and C, D the link's front and rear pins, the link's length
   // stays, (v_D - v_C) . (D - C) = 0 with v = w y x r, so
   //   w_coverer / w_arm = [(y x (D - B)) . (D - C)] / [(y x (C - A)) . (D - C)].
-  // The loop stays closed (pin gap < 0.1 mm) throughout. 350 N and 400 N hold the linkage near
+  // The loop stays closed (pin gap < 0.1 mm) throughout. 300 N and 350 N hold the linkage near
   // its working pose, off the stops.
   const std::string root = VP_SOURCE_DIR;
   const auto yaml = vp::config::ConfigNode::load_file(root + "/config/planter.yaml");
@@ -64,9 +64,9 @@ TEST(PlanterMultibody, LoopMakesTheDiscsFollowThePressWheel) {
     const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
     return y.cross(d - b).dot(d - c) / y.cross(c - a).dot(d - c);
   };
-  const auto [arm1, cov1] = settle(350.0);
+  const auto [arm1, cov1] = settle(300.0);
   const double ratio1 = ratio();
-  const auto [arm2, cov2] = settle(400.0);
+  const auto [arm2, cov2] = settle(350.0);
   const double expected = 0.5 * (ratio1 + ratio());
   const double measured = (cov2 - cov1) / (arm2 - arm1);
   std::printf(
@@ -74,7 +74,7 @@ TEST(PlanterMultibody, LoopMakesTheDiscsFollowThePressWheel) {
       "four-bar %.4f; worst pin gap %.2e m\n",
       arm1, arm2, cov1, cov2, measured, expected, worst_gap);
   // Off the stops (the joint ranges of config/planter.yaml), lifted further by the larger force.
-  for (double q : {arm1, arm2}) EXPECT_TRUE(q > -20 * M_PI / 180 && q < 25 * M_PI / 180) << q;
+  for (double q : {arm1, arm2}) EXPECT_TRUE(q > -5 * M_PI / 180 && q < 25 * M_PI / 180) << q;
   for (double q : {cov1, cov2}) EXPECT_TRUE(q > -15 * M_PI / 180 && q < 20 * M_PI / 180) << q;
   EXPECT_GT(arm2 - arm1, 0.01);
   EXPECT_NEAR(measured / expected, 1.0, 0.01);

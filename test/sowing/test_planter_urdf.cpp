@@ -244,6 +244,7 @@ TEST(PlanterUrdf, InertialsAreTheMeshesInSteel) {
   ASSERT_TRUE(model);
   const PlanterGeometry g = load_planter_geometry_file(kConfig.string());
   EXPECT_EQ(g.density, 7850.0);
+  const auto parts = vp::sowing::planter_part_meshes(g, vp::sowing::planter_layout(g));
   int links = 0;
   for (const auto& [name, link] : model->links_) {
     if (name == "world" || name == "coverer_link_pin") {  // frames
@@ -259,8 +260,14 @@ TEST(PlanterUrdf, InertialsAreTheMeshesInSteel) {
       ASSERT_TRUE(mesh);
       EXPECT_EQ(mesh->filename, file);
     }
-    const auto m = vp::dem::read_stl((kUrdfDir / "meshes" / (name + ".stl")).string());
-    EXPECT_EQ(vp::dem::mesh_closed_and_oriented_problem(m), "");
+    const auto stl = vp::dem::read_stl((kUrdfDir / "meshes" / (name + ".stl")).string());
+    EXPECT_EQ(vp::dem::mesh_closed_and_oriented_problem(stl), "");
+    // The press wheel is a drum: its inertial is its solid's (part_meshes.hpp), not the STL's.
+    const auto part = std::find_if(parts.begin(), parts.end(),
+                                   [&](const vp::sowing::PartMesh& p) { return p.name == name; });
+    ASSERT_NE(part, parts.end());
+    EXPECT_EQ(part->solid.triangles.empty(), name != "press_wheel");
+    const auto& m = part->solid.triangles.empty() ? stl : part->solid;
     const double volume = vp::dem::mesh_volume(m);
     ASSERT_GT(volume, 0.0);
     const urdf::Inertial& in = *link->inertial;

@@ -1,6 +1,7 @@
 // Closed, outward-oriented triangle meshes of the planter's parts, each in its own link frame
-// (m; frames as in planter_geometry.hpp). Every mesh is a solid whose mass properties
-// (triangle_mesh.hpp: volume, centroid, inertia) give the link's URDF <inertial>.
+// (m; frames as in planter_geometry.hpp). Every mesh bounds a solid whose mass properties
+// (triangle_mesh.hpp: volume, centroid, inertia) give the link's URDF <inertial>, or the part's
+// `solid` does where it is hollow.
 //
 // Builders:
 //  - prism_mesh: a convex polygon (counter-clockwise in the (u, v) plane) extruded along
@@ -56,6 +57,8 @@ dem::TriangleMesh tube_mesh(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
                             double r_out, int segments);
 // Two disjoint closed meshes as one (indices of b shifted).
 dem::TriangleMesh merge_meshes(const dem::TriangleMesh& a, const dem::TriangleMesh& b);
+// The mesh with every triangle's winding reversed (its normals inward): a cavity's surface.
+dem::TriangleMesh inverted_mesh(dem::TriangleMesh m);
 
 // The furrower (share + shank) in the share frame; shank_top_z and the shank stations from the
 // layout.
@@ -70,6 +73,9 @@ double share_top_z(const FurrowerGeometry& f, const PlanterLayout& layout, doubl
 struct PartMesh {
   std::string name;  // link name, also the STL file stem
   dem::TriangleMesh mesh;
+  // The solid of the link's mass properties where the part is hollow (`mesh` and its cavity's
+  // surface turned inward: the divergence theorem over both gives the shell); empty: `mesh`.
+  dem::TriangleMesh solid;
 };
 
 // Every part with a mesh, in URDF link order: traction_frame, front_beam, furrower,
@@ -77,7 +83,8 @@ struct PartMesh {
 // press_wheel_arm, press_wheel, coverer_link, seed_tube. Coordinates are snapped to a 2^-24 m grid
 // and rounded to float (as stored in STL), so mass properties computed from these meshes equal
 // those of the written files, and the STL normals are exact cross products (flag-independent
-// bytes).
+// bytes). The press wheel is a drum: its solid is the cylinder less the one inside its rim and
+// side plates (rim_thickness), and its mesh (the contact surface) the outer cylinder.
 std::vector<PartMesh> planter_part_meshes(const PlanterGeometry& g, const PlanterLayout& layout);
 
 }  // namespace vp::sowing

@@ -144,8 +144,9 @@ struct PressWheelGeometry {
   double lower_limit = -20.0 * kDeg;  // rad, arm joint range about the working pose
   double upper_limit = 25.0 * kDeg;
   double diameter = 0.26;
-  double width = 0.05;
-  double sinkage = 0.0;  // m, wheel bottom below the soil surface in the working pose
+  double width = 0.15;
+  double rim_thickness = 0.004;  // m, a drum: rim and two side plates of this steel sheet
+  double sinkage = 0.0;          // m, wheel bottom below the soil surface in the working pose
   int segments = 64;
 };
 
