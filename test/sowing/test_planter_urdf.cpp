@@ -382,6 +382,11 @@ TEST(PlanterGeometryConfig, IntersectingPartsNameTheKey) {
   std::string e = error_of(config_with("diameter: 260 mm", "diameter: 700 mm"));
   EXPECT_NE(e.find("planter.press_wheel.diameter"), std::string::npos) << e;
   EXPECT_NE(e.find("rear beam"), std::string::npos) << e;
+  // A press-wheel drum whose sheet would fill it.
+  e = error_of(config_with(config_with("rim_thickness: 4 mm", "rim_thickness: 30 mm"),
+                           "width: 150 mm", "width: 50 mm"));
+  EXPECT_NE(e.find("planter.press_wheel.rim_thickness"), std::string::npos) << e;
+  EXPECT_NE(e.find("drum"), std::string::npos) << e;
   // Sowing deeper than the share is high.
   e = error_of(config_with("sowing_depth: 50 mm", "sowing_depth: 150 mm"));
   EXPECT_NE(e.find("planter.sowing_depth"), std::string::npos) << e;
