@@ -10,7 +10,7 @@
 # Frames: x forward = travel, y left, z up, soil surface z = 0 (REP-103).
 
 planter:
-  density: 7850 kg/m^3          # steel, all parts (study: all parts steel); solid but the press wheel
+  density: 7850 kg/m^3          # steel, all parts (study: all steel); solid but the press wheel
   sowing_depth: 50 mm           # share tip below the soil surface with the hanger on its stop
   traction_frame:               # a box; wheels are not modelled
     origin_height: 450 mm       # frame origin above the soil surface

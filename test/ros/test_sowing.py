@@ -13,9 +13,9 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
     travel speed);
   - the loop joint press-wheel arm - coverer stays closed (pin gap under 0.1 mm, joints.csv);
   - metrics_node: every released seed gets its t2, t3 and t4 events, and t1 or the reason it
-    has none (metrics/seed_events and metrics.json), and the spacing on metrics/spacing equals the one computed here from the
-    seeds' final positions in seeds.csv; metrics.json, metrics.csv and the furrow profile at
-    the case's station are written;
+    has none (metrics/seed_events and metrics.json), and the spacing on metrics/spacing equals
+    the one computed here from the seeds' final positions in seeds.csv; metrics.json,
+    metrics.csv and the furrow profile at the case's station are written;
   - record:=true: run.bag holds every seed state dem_node published (as many as seeds.csv has
     times) and the other recorded topics; playback.launch plays it to the end (exit 0, "run
     complete"), publishing the bag's /clock and metrics;
