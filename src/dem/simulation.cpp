@@ -837,14 +837,16 @@ void Simulation::step(std::int64_t steps) {
       b.advance(settings_.time_step);
       body_move = std::max(body_move, b.max_displacement() - b.slack);
     }
-    // Particles moved half the skin: everything is rebuilt. A moving wall alone only needs its
-    // candidate list again (the wall list is valid while the particles' drift since it was
-    // built plus the walls' displacement stay below half the skin), which spares the re-sort
-    // and the pair lists of a bed that a machine drives through.
+    // Particles moved half the skin: everything is rebuilt (two of them may have closed the
+    // skin between them). A moving wall alone only needs its candidate list again, which spares
+    // the re-sort and the pair lists of a bed that a machine drives through: a triangle is a
+    // candidate of a sphere closer than r + skin at the wall build, so the list is valid while
+    // the sphere's drift since then (at most moved + wall_build_drift_) plus the triangle's
+    // displacement stay below the whole skin.
     const double half_skin = 0.5 * settings_.skin;
     if (moved > half_skin) {
       rebuild();
-    } else if (moved + wall_build_drift_ + body_move > half_skin) {
+    } else if (moved + wall_build_drift_ + body_move > settings_.skin) {
       if (moved > 0.5 * half_skin)
         rebuild();
       else

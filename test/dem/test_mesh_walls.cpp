@@ -375,7 +375,7 @@ TEST(MeshWalls, PistonImpulseEqualsMomentumGiven) {
     }
   }
   EXPECT_GT(max_force, 0.0);
-  EXPECT_GT(sim.wall_builds(), 5) << "the piston's motion alone rebuilds the wall list";
+  EXPECT_GE(sim.wall_builds(), 2) << "the piston's motion alone rebuilds the wall list";
   const ParticleStore& p = sim.particles();
   ASSERT_EQ(p.size(), 75u);
   Vec3 momentum = Vec3::Zero(), ang_momentum = Vec3::Zero();

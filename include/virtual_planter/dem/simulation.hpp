@@ -8,7 +8,7 @@
 // re-sorted by cell and those outside the domain are removed and counted. The wall contact
 // candidates (wall_contact_list.hpp) are rebuilt with them, and on their own when the
 // particles' drift since the wall list was built plus the largest wall displacement exceeds
-// skin/2 (a machine moving through a bed; a full rebuild instead once the particles have
+// the skin (a machine moving through a bed; a full rebuild instead once the particles have
 // drifted a quarter of the skin). OpenMP over `threads` threads; the result is bitwise the same for
 // the same inputs and thread count (fixed partition, fixed summation order, no atomics).
 //
