@@ -40,7 +40,7 @@ dem:
   materials: package://virtual_planter/config/materials.yaml
   time_step: 3.75e-5 s
   threads: 2
-  skin: 1 mm
+  skin: 2 mm  # half the radius: rebuilds of the 240,000 held spheres every ~11 steps, not ~6
   domain_margin: 0.3 m
   bed: {length: 4.82 m, width: 0.42 m, depth: 0.15 m, radius: 4 mm, radius_spread: 0.1,
         material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.2 m}
