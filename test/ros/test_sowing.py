@@ -37,6 +37,7 @@ import random
 import re
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -52,11 +53,12 @@ from vp_launch_support import last_line, vp_launch_program, workspace_program
 from visualization_msgs.msg import Marker, MarkerArray
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
+sys.path.insert(0, os.path.join(PKG, "scripts"))
+import press_wheel  # noqa: E402 (scripts/ is not a package)
 SOWING_DEPTH = 0.05  # m, config/planter.yaml
 SHARE_HALF_WIDTH = 0.06  # m
 ENTRY = 0.3  # s: the share has entered the bin (it starts 20 mm before it at 1.11 m/s)
 DISC_RADIUS = 0.15  # m, config/planter.yaml: covering discs of 300 mm (link frame at the centre)
-PRESS_WHEEL_RADIUS = 0.13  # m, config/planter.yaml: the 260 mm press wheel
 
 
 def rows(path):
@@ -220,13 +222,12 @@ class Sowing(unittest.TestCase):
         # loaded, turns forward, and its rim speed omega r is 0.7-1.1 of its travel speed v. The
         # issue asks within 10 % of v/r; the drum skids 15-25 % as it flattens the ridge the
         # discs leave (docs/benchmarks.md, "The press wheel"), so 0.7 is the bound here.
-        wheel = [r for r in rows(os.path.join(self.out, "coupling.csv"))
-                 if r["body"] == "press_wheel"]
-        touch = next(float(r["time"]) for r in wheel if float(r["fz"]) > 0.0)
-        on = [r for r in wheel if float(r["time"]) >= touch + 0.4]
+        # The measure of scripts/press_wheel.py, which docs/benchmarks.md reports.
+        touch, on = press_wheel.on_the_soil(press_wheel.wheel_rows(self.out), 0.4)
+        self.assertIsNotNone(touch, "the press wheel never touched the soil")
         self.assertGreater(len(on), 1000, "the wheel touched the soil at %.3f s only" % touch)
         load, _ = stats([float(r["fz"]) for r in on])
-        ratio, spread = stats([float(r["wy"]) * PRESS_WHEEL_RADIUS / float(r["vx"]) for r in on])
+        ratio, spread = stats([press_wheel.rim_speed_ratio(r) for r in on])
         print("press wheel: on the soil from %.3f s, load %.1f N, omega r / v %.3f (spread %.3f)"
               % (touch, load, ratio, spread))
         self.assertGreater(load, 50.0)
