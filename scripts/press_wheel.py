@@ -61,10 +61,10 @@ def front_contact(run, rows, since, radius, width):
             cells = [(float(r["x"]), float(r["y"]), float(r["height"])) for r in csv.DictReader(f)]
         xs = sorted({c[0] for c in cells})
         half_cell = 0.5 * (xs[1] - xs[0]) if len(xs) > 1 else 0.0
+        strip = [(x, h) for x, y, h in cells if abs(y) < 0.5 * width and h == h]  # soil, not NaN
 
         def top(d0, d1):  # the highest cell under the wheel's width from d0 to d1 ahead
-            soil = [h for x, y, h in cells if xw + d0 - half_cell <= x <= xw + d1 + half_cell
-                    and abs(y) < 0.5 * width and h == h]
+            soil = [h for x, h in strip if xw + d0 - half_cell <= x <= xw + d1 + half_cell]
             return max(soil) if soil else float("nan")
 
         theta = 0.0
