@@ -1,7 +1,8 @@
 # Sowing scenario "paper": the reference study's run (../shared/reference_study.md): its
-# 4.82 m x 0.42 m bin, its soil at 15 % moisture (config/materials.yaml: the calibrated
-# soil-steel set), 5 s simulated, MBD step 3e-4 s; its speeds 0.75, 1.11 and 1.47 m/s are the
-# launch argument speed:= (vp_launch sowing.launch scenario:=paper speed:=0.75). The bin holds
+# 4.82 m x 0.42 m bin, its soil at 15 % moisture (config/materials.yaml; the soil-steel set
+# calibrated to the study's slip angle at these spheres' size, dem.pairs), 5 s simulated, MBD
+# step 3e-4 s; its speeds 0.75, 1.11 and 1.47 m/s are the launch argument speed:=
+# (vp_launch sowing.launch scenario:=paper speed:=0.75). The bin holds
 # 4.6 m of travel; every speed drives the 3.75 m of the study's 5 s at 0.75 m/s (3.4 s at 1.11,
 # 2.6 s at 1.47 m/s), the same seeds at each speed (duration:= overrides).
 # Differences, and why: soil 0.15 m deep (the study's bin is 0.82 m high; the tools work 50 mm
@@ -51,6 +52,14 @@ dem:
   seed_material: maize_dem
   output: {seed_state_rate: 50 Hz, cloud_rate: 20 Hz, cloud_stride: 4,
            surface_rate: 2 Hz}
+  pairs:  # soil-steel for these 4 mm spheres (docs/calibration.md: 39.5 deg on our slip test)
+    - materials: [soil, steel]
+      model: eepa
+      restitution: 0.5
+      static_friction: 0.34
+      rolling_friction: 0.3
+      eepa: {plasticity_ratio: 0.6, loading_exponent: 1.5, adhesion_exponent: 3,
+             surface_energy: 1.82 J/m^2, pull_off_force: 0 N, tangential_stiffness_multiplier: 0.67}
   sleep: {distance: 0.3 mm, time: 0.03 s, wake_distance: 30 mm, wake_speed: 0.05 m/s,
           check_interval: 20}
   stream: {ahead: 0.3 m, behind: 0.1 m, slab: 0.05 m}
