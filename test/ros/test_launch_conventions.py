@@ -80,6 +80,17 @@ class LaunchConventions(unittest.TestCase):
             self.assertEqual(config.params["/coupling/mbd/drive/speed"].value, 1.11)
             self.assertTrue(os.path.isfile(os.path.join(PKG, "config", "rviz", scenario + ".rviz")))
 
+    def test_relative_paths_are_taken_in_the_current_directory(self):
+        # roslaunch starts the nodes in ~/.ros: output:= and cache:= given relative must still
+        # name folders under the directory vp_launch was started in.
+        rc, text = vp_launch("coupled.launch", "case:=towed_wheel", "duration:=0.02",
+                             "output:=runs/towed", "cache:=beds", cwd=self.dir)
+        out = os.path.join(self.dir, "runs", "towed")
+        self.assertEqual(rc, 0, text)
+        self.assertEqual(last_line(text), "run complete: outputs in " + out)
+        self.assertTrue(os.path.isfile(os.path.join(out, "summary.json")))
+        self.assertTrue(os.listdir(os.path.join(self.dir, "beds")))
+
     def test_bad_arguments_are_one_line(self):
         rc, text = vp_launch("coupled.launch", "case:=nonexistent")
         self.assertEqual(rc, 2, text)

@@ -28,11 +28,12 @@ def vp_launch_program():
     return workspace_program("vp_launch")
 
 
-def vp_launch(*args, timeout=300):
-    """Runs vp_launch; returns (exit status, stdout + stderr)."""
+def vp_launch(*args, timeout=300, cwd=None):
+    """Runs vp_launch (in the folder cwd, default this process's); returns (exit status, stdout +
+    stderr)."""
     p = subprocess.run([vp_launch_program()] + list(args),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout,
-                       universal_newlines=True)
+                       universal_newlines=True, cwd=cwd)
     return p.returncode, p.stdout
 
 
