@@ -85,7 +85,7 @@ class Sweep(unittest.TestCase):
     def test_stopped_during_a_run_it_names_it_and_leaves_nothing_running(self):
         self.assertEqual(self.stopped_rc, 130, self.stopped_text[-3000:])
         self.assertIn("vp_sweep: interrupted during run 2 of 4", self.stopped_text)
-        self.assertIn("1 runs complete are kept", self.stopped_text)
+        self.assertIn("1 of 4 runs complete are kept", self.stopped_text)
         self.assertTrue(self.second_incomplete, "the stopped run has a metrics.json")
         self.assertFalse(self.compared_after_stop, "a comparison written from a stopped sweep")
         self.assertEqual(self.left_running, [], "nodes left running after the stop")
