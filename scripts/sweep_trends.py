@@ -5,7 +5,10 @@ The trends with speed of a vp_sweep comparison, against the run-to-run spread: f
 column of SWEEP_DIR/comparison.json and every shape, the values at each speed and the change
 from the slowest to the fastest speed; the spread is the replicates' SD of REPLICATES_DIR
 (a vp_sweep of one speed and shape with --replicates N >= 2, its beds of different random
-seeds). A change counts as a trend ("up" / "down") only when it exceeds twice that SD;
+seeds). A change counts as a trend ("up" / "down") only when it exceeds twice that SD and
+one count: one seed for `seeds`, one spacing for the indices that count spacings (multiples,
+misses, quality_of_feed: 100 / N %, N the fewer spacings of the two runs, from their
+SWEEP_DIR/<speed>_<shape>/metrics.json), since replicates that agree on a count give an SD of 0;
 otherwise "none (within the spread)". The last column says whether the shapes agree: all the
 same trend, or which differ. Markdown on stdout."""
 import json
@@ -13,6 +16,7 @@ import os
 import sys
 
 UNITS = {"seeds": "", "spacing_mean": "m", "spacing_sd": "m"}
+SPACING_COUNTS = ("multiples", "misses", "quality_of_feed")
 
 
 def unit(col):
@@ -31,6 +35,27 @@ def fmt(v, col):
     return "%.3g" % (scale(col) * v)
 
 
+def spacings(sweep_dir, speed, shape):
+    """The number of spacings of a run's final spacing (vp_sweep's run directory name), None if
+    its metrics.json is not there."""
+    path = os.path.join(sweep_dir, "%g_%s" % (speed, shape), "metrics.json")
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        return json.load(f)["final_spacing"]["spacings"]
+
+
+def one_count(col, sweep_dir, speeds, shape):
+    """The smallest change of a column that counts things: one seed, or one spacing of the run
+    with fewer (None if a run's metrics.json is not there); 0 for the columns that do not count."""
+    if col == "seeds":
+        return 1.0
+    if col not in SPACING_COUNTS:
+        return 0.0
+    counts = [spacings(sweep_dir, s, shape) for s in speeds]
+    return None if None in counts or 0 in counts else 100.0 / min(counts)
+
+
 def main(argv):
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
@@ -46,10 +71,11 @@ def main(argv):
     shapes = [s for s in sweep["shapes"] if any(r["shape"] == s for r in sweep["rows"])]
     print("Spread: the SD of %d replicates of %g m/s %s (beds of different random seeds)."
           % (rep_row["replicates"], rep_row["speed"], rep_row["shape"]))
-    print("A change from %g to %g m/s is a trend only beyond twice that SD.\n"
+    print("A change from %g to %g m/s is a trend only beyond the threshold: twice that SD and, for"
           % (speeds[0], speeds[-1]))
+    print("the columns that count seeds or spacings, one count.\n")
     print("| column | unit | shape | " + " | ".join("%g m/s" % s for s in speeds) +
-          " | change | 2 SD | trend |")
+          " | change | threshold | trend |")
     print("|---|---|---|" + "---|" * len(speeds) + "---|---|---|")
     agreement = {}
     for col in columns:
@@ -59,16 +85,18 @@ def main(argv):
             by_speed = {r["speed"]: r.get(col) for r in sweep["rows"] if r["shape"] == shape}
             lo, hi = by_speed.get(speeds[0]), by_speed.get(speeds[-1])
             change = hi - lo if lo is not None and hi is not None else None
-            if change is None or sd is None:
+            count = one_count(col, argv[0], (speeds[0], speeds[-1]), shape)
+            threshold = max(2 * sd, count) if sd is not None and count is not None else None
+            if change is None or threshold is None:
                 trend = "n/a"
-            elif abs(change) > 2 * sd:
+            elif abs(change) > threshold:
                 trend = "up" if change > 0 else "down"
             else:
                 trend = "none (within the spread)"
             trends[shape] = trend
             print("| %s | %s | %s | %s | %s | %s | %s |" % (
                 col, unit(col), shape, " | ".join(fmt(by_speed.get(s), col) for s in speeds),
-                fmt(change, col), fmt(2 * sd if sd is not None else None, col), trend))
+                fmt(change, col), fmt(threshold, col), trend))
         kinds = sorted(set(trends.values()))
         agreement[col] = ("all shapes: " + kinds[0]) if len(kinds) == 1 else "; ".join(
             "%s: %s" % (k, ", ".join(s for s in shapes if trends[s] == k)) for k in kinds)
