@@ -1,9 +1,10 @@
 # Sowing scenario "quick" (the README's default run): the seeding unit of urdf/planter.urdf
-# (springs, stops and drive of config/planter.yaml) over a 3.8 m EEPA soil bin, its four
+# (springs, stops and drive of config/planter.yaml) over a 4.2 m EEPA soil bin, its four
 # soil-engaging parts and the seed tube as contact bodies, the spoon-wheel meter releasing a
 # seed per 0.24 m of travel at the seed tube's inlet: ten seeds go through furrowing, covering
-# and compaction in 3.55 m of travel (3.2 s at 1.11 m/s; another speed:= drives the same
-# distance, from the same start at that speed). Format: coupling/coupled_case.hpp.
+# and compaction and come to rest after the press wheel in 3.86 m of travel (3.48 s at 1.11 m/s;
+# another speed:= drives the same distance, from the same start at that speed). Format:
+# coupling/coupled_case.hpp.
 #   vp_launch sowing.launch scenario:=quick [speed:=1.11] [shape:=horse_tooth] [gui:=true]
 # Entry into the soil: the machine starts with the share tip 20 mm before the bin's open front
 # face at working depth (a share placed inside a settled bed would blow it apart) and cuts in;
@@ -18,7 +19,7 @@
 # place for 30 ms sleeps. The run costs the machine's length of soil, not the bin's
 # (docs/benchmarks.md: run time per metre for two bin lengths, against the plain run).
 urdf: package://virtual_planter/urdf/planter.urdf
-travel: 3.552 m
+travel: 3.86 m
 checkpoint_interval: 0.5 s  # resume:=true continues a killed run from the newest (README)
 mbd:
   simulation: {time_step: 3e-4 s, gravity: [0, 0, -9.81]}
@@ -45,7 +46,7 @@ dem:
   threads: 2
   skin: 1.5 mm
   domain_margin: 0.3 m
-  bed: {length: 3.8 m, width: 0.3 m, depth: 0.1 m, radius: 6 mm, radius_spread: 0.1,
+  bed: {length: 4.2 m, width: 0.3 m, depth: 0.1 m, radius: 6 mm, radius_spread: 0.1,
         material: soil, seed: 1, settle_time: 0.3 s, relax_time: 0.05 s, wall_height: 0.2 m}
   bodies: [{link: furrower, material: steel}, {link: left_disc, material: steel},
            {link: right_disc, material: steel}, {link: press_wheel, material: steel},

@@ -85,16 +85,16 @@ TEST(CoupledCase, RejectsInconsistentOrUnknownEntries) {
 TEST(CoupledCase, TravelAndDriveVelocityFollowTheDrivesSpeed) {
   const std::string quick = read_text(kRoot + "/config/scenarios/quick.yaml");
   const CoupledCase c = case_from(quick);
-  EXPECT_DOUBLE_EQ(c.duration, 3.552 / 1.11);
-  EXPECT_EQ(vp::coupling::step_count(c), 10667);
+  EXPECT_DOUBLE_EQ(c.duration, 3.86 / 1.11);
+  EXPECT_EQ(vp::coupling::step_count(c), 11592);
   ASSERT_EQ(c.mbd.initial_joints.size(), 1u);
   EXPECT_DOUBLE_EQ(c.mbd.initial_joints[0].velocity, 1.11);
   const std::string fast = replaced(quick, "speed: 1.11 m/s", "speed: 1.47 m/s");
   const CoupledCase f = case_from(fast);
-  EXPECT_DOUBLE_EQ(f.duration, 3.552 / 1.47);
+  EXPECT_DOUBLE_EQ(f.duration, 3.86 / 1.47);
   EXPECT_DOUBLE_EQ(f.mbd.initial_joints[0].velocity, 1.47);
   EXPECT_DOUBLE_EQ(
-      case_from(replaced(fast, "travel: 3.552 m", "travel: 3.552 m\nduration: 2 s")).duration, 2.0);
+      case_from(replaced(fast, "travel: 3.86 m", "travel: 3.86 m\nduration: 2 s")).duration, 2.0);
   EXPECT_NE(error_of([&] {
               case_from(replaced(quick, "{joint: traction_x, position: 0.37 m, velocity: drive}",
                                  "{joint: hanger, position: 0 rad, velocity: drive}"));
