@@ -11,9 +11,24 @@ misses, quality_of_feed: 100 / N %, N the fewer spacings of the two runs, from t
 SWEEP_DIR/<speed>_<shape>/metrics.json), since replicates that agree on a count give an SD of 0;
 otherwise "none (within the spread)". The last column says whether the shapes agree: all the
 same trend, or which differ. Markdown on stdout."""
+import importlib.machinery
+import importlib.util
 import json
 import os
 import sys
+
+
+def _vp_sweep():
+    """scripts/vp_sweep as a module (it has no .py suffix, hence the explicit loader)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "vp_sweep")
+    spec = importlib.util.spec_from_loader(
+        "vp_sweep", importlib.machinery.SourceFileLoader("vp_sweep", path))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+run_dir = _vp_sweep().run_dir  # vp_sweep's own run-directory naming
 
 UNITS = {"seeds": "", "spacing_mean": "m", "spacing_sd": "m"}
 SPACING_COUNTS = ("multiples", "misses", "quality_of_feed")
@@ -36,9 +51,8 @@ def fmt(v, col):
 
 
 def spacings(sweep_dir, speed, shape):
-    """The number of spacings of a run's final spacing (vp_sweep's run directory name), None if
-    its metrics.json is not there."""
-    path = os.path.join(sweep_dir, "%g_%s" % (speed, shape), "metrics.json")
+    """The number of spacings of a run's final spacing, None if its metrics.json is not there."""
+    path = os.path.join(run_dir(sweep_dir, speed, shape, 0), "metrics.json")
     if not os.path.isfile(path):
         return None
     with open(path) as f:
