@@ -221,7 +221,8 @@ class Sowing(unittest.TestCase):
         # From 0.4 s after its first touch of the soil (the spin-up) to the end: the wheel is
         # loaded, turns forward, and its rim speed omega r is 0.7-1.1 of its travel speed v. The
         # issue asks within 10 % of v/r; the drum skids 15-25 % as it flattens the ridge the
-        # discs leave (docs/benchmarks.md, "The press wheel"), so 0.7 is the bound here.
+        # discs leave, in soil of the assumed soil-soil set (docs/benchmarks.md, "The press
+        # wheel", "What sets the drum's skid"), so 0.7 is the bound here.
         # The measure of scripts/press_wheel.py, which docs/benchmarks.md reports.
         touch, on = press_wheel.on_the_soil(press_wheel.wheel_rows(self.out), 0.4)
         self.assertIsNotNone(touch, "the press wheel never touched the soil")
