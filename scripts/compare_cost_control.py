@@ -5,9 +5,10 @@ dem_side.hpp). For each run directory (coupling.csv, seeds.csv, summary.json of 
 dem_node): the share's draught (mean and spread of -fx of the furrower after the entry, and the
 standard error of that mean from means over 0.2 s blocks: the draught's slow swings make one
 run's mean uncertain by more than its spread over the square root of the steps suggests), its
-working depth (-z of the furrower frame, the share tip), the furrow the soil keeps (its depth
-below the original surface and its top width, from the height-map sections of metrics.json,
-docs/metrics.md: the mean over the valid stations; "-" without), the press wheel's spin, the
+working depth (-z of the furrower frame, the share tip), the furrow the soil keeps (its floor's
+depth below the original surface and its top width, from the height-map sections of
+metrics.json, docs/metrics.md: the mean over the valid stations; "-" without, or for the depth
+where metrics.json predates `floor_depth`), the press wheel's spin, the
 wall time and awake particle-steps; then for each pair of runs: the differences in draught,
 share depth and furrow depth and the final positions of the seeds both released (mean and
 largest distance). Markdown on stdout.
@@ -61,7 +62,8 @@ def load(run, entry):
         if os.path.exists(metrics) else []
     draught = [-float(r["fx"]) for r in share]
     return {
-        "furrow": stats([f["depth"] for f in stations])[0] if stations else None,
+        "furrow": stats([f["floor_depth"] for f in stations])[0]
+        if stations and all("floor_depth" in f for f in stations) else None,
         "width": stats([f["top_width"] for f in stations])[0] if stations else None,
         "draught": stats(draught),
         "draught_error": block_error(draught, [float(r["time"]) for r in share]),
@@ -82,16 +84,16 @@ def main(argv):
         return 2
     runs = [(a.split("=", 1)[0], load(a.split("=", 1)[1], entry)) for a in argv]
     print("| run | draught mean (N) | spread (N) | mean's standard error (N) | share depth (mm) | "
-          "furrow depth (mm) | furrow top width (mm) | press wheel spin, second half (rad/s) | "
-          "seeds | wall time (s) | awake particle-steps |")
+          "furrow floor depth (mm) | furrow top width (mm) | "
+          "press wheel spin, second half (rad/s) | seeds | wall time (s) | awake particle-steps |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name, r in runs:
         print("| %s | %.1f | %.1f | %.1f | %.1f | %s | %s | %.2f | %d | %.0f | %.3g |" % (
             name, r["draught"][0], r["draught"][1], r["draught_error"], 1e3 * r["depth"],
             mm(r["furrow"]), mm(r["width"]), r["spin"], len(r["seeds"]), r["wall"], r["awake"]))
     print()
-    print("| pair | draught (N) | share depth (mm) | furrow depth (mm) | seeds compared | seed final "
-          "positions apart, mean (mm) | largest (mm) |")
+    print("| pair | draught (N) | share depth (mm) | furrow floor depth (mm) | seeds compared | "
+          "seed final positions apart, mean (mm) | largest (mm) |")
     print("|---|---|---|---|---|---|---|")
     for (na, a), (nb, b) in itertools.combinations(runs, 2):
         common = sorted(set(a["seeds"]) & set(b["seeds"]), key=int)

@@ -16,7 +16,7 @@ namespace vp::coupling {
 namespace {
 
 constexpr char kMagic[9] = "VPRUNCKP";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the furrow profiles' floor depth
 
 }  // namespace
 
@@ -143,7 +143,8 @@ void write_metrics_state(dem::BinaryWriter& w, const metrics::MetricsRecorder::S
     w.put(f.station);
     w.put(f.time);
     w.put_vector(f.section);
-    for (double v : {f.depth, f.bottom_y, f.top_width, f.left_slope, f.right_slope}) w.put(v);
+    for (double v : {f.depth, f.floor_depth, f.bottom_y, f.top_width, f.left_slope, f.right_slope})
+      w.put(v);
     w.put<std::uint8_t>(f.valid);
     w.put_string(f.note);
   }
@@ -181,7 +182,8 @@ metrics::MetricsRecorder::State read_metrics_state(dem::BinaryReader& r) {
     f.station = r.get<double>();
     f.time = r.get<double>();
     f.section = r.get_vector<metrics::SurfacePoint>();
-    for (double* v : {&f.depth, &f.bottom_y, &f.top_width, &f.left_slope, &f.right_slope})
+    for (double* v :
+         {&f.depth, &f.floor_depth, &f.bottom_y, &f.top_width, &f.left_slope, &f.right_slope})
       *v = r.get<double>();
     f.valid = r.get<std::uint8_t>() != 0;
     f.note = r.get_string();

@@ -53,7 +53,7 @@ FurrowProfile furrow_profile(const std::vector<SurfacePoint>& section, double su
                              double search_half_width) {
   FurrowProfile f;
   f.section = section;
-  f.depth = f.bottom_y = f.top_width = f.left_slope = f.right_slope = kNaN;
+  f.depth = f.floor_depth = f.bottom_y = f.top_width = f.left_slope = f.right_slope = kNaN;
   int b = -1;
   for (int i = 0; i < static_cast<int>(section.size()); ++i)
     if (std::abs(section[i].y) <= search_half_width && (b < 0 || section[i].z < section[b].z))
@@ -70,6 +70,14 @@ FurrowProfile furrow_profile(const std::vector<SurfacePoint>& section, double su
     return f;
   }
   f.valid = true;
+  double floor_sum = zb;
+  int floor_count = 1;
+  for (int step : {1, -1})
+    for (int i = b + step;
+         i >= 0 && i < static_cast<int>(section.size()) && section[i].z < zb + 0.5 * f.depth;
+         i += step, ++floor_count)
+      floor_sum += section[i].z;
+  f.floor_depth = surface_z - floor_sum / floor_count;
   const double lo = zb + 0.2 * f.depth, hi = zb + 0.8 * f.depth;
   double edge[2] = {kNaN, kNaN};
   double slope[2] = {kNaN, kNaN};

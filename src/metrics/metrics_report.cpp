@@ -151,8 +151,9 @@ void write_metrics_json(const std::string& path, const MetricsReport& r) {
   for (std::size_t i = 0; i < r.furrow.size(); ++i) {
     const FurrowProfile& f = r.furrow[i];
     o << (i ? "," : "") << "\n    {\"station\": " << num(f.station) << ", \"time\": " << num(f.time)
-      << ", \"depth\": " << num(f.depth) << ", \"bottom_y\": " << num(f.bottom_y)
-      << ", \"top_width\": " << num(f.top_width) << ", \"left_slope_deg\": " << num(f.left_slope)
+      << ", \"depth\": " << num(f.depth) << ", \"floor_depth\": " << num(f.floor_depth)
+      << ", \"bottom_y\": " << num(f.bottom_y) << ", \"top_width\": " << num(f.top_width)
+      << ", \"left_slope_deg\": " << num(f.left_slope)
       << ", \"right_slope_deg\": " << num(f.right_slope)
       << ", \"valid\": " << (f.valid ? "true" : "false") << ", \"note\": " << quoted(f.note)
       << ", \"section\": [";

@@ -106,10 +106,10 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       for (const auto& f : share.x ? feed.add_cloud(*clouds.front(), *share.x)
                                    : std::vector<vp::metrics::FurrowProfile>{})
         ROS_INFO(
-            "metrics_node: furrow at x = %.3f m (t = %.3f s): depth %.1f mm, top width "
-            "%.1f mm, walls %.1f / %.1f deg%s%s",
-            f.station, f.time, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope, f.right_slope,
-            f.valid ? "" : "; ", f.note.c_str());
+            "metrics_node: furrow at x = %.3f m (t = %.3f s): floor %.1f mm deep (lowest "
+            "point %.1f mm), top width %.1f mm, walls %.1f / %.1f deg%s%s",
+            f.station, f.time, 1e3 * f.floor_depth, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope,
+            f.right_slope, f.valid ? "" : "; ", f.note.c_str());
       clouds.pop_front();
     }
   };

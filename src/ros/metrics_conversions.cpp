@@ -122,6 +122,7 @@ virtual_planter::FurrowProfiles furrow_msg(const metrics::MetricsReport& r, doub
       p.z.push_back(q.z);
     }
     p.depth = f.depth;
+    p.floor_depth = f.floor_depth;
     p.bottom_y = f.bottom_y;
     p.top_width = f.top_width;
     p.left_slope = f.left_slope;

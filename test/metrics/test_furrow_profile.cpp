@@ -1,7 +1,7 @@
 // furrow_profile and surface_section (furrow_profile.hpp) on a synthetic V-shaped furrow:
 // 62.5 mm deep, its left wall at 45 deg and its right wall at atan(0.5) = 26.565 deg, flat soil
 // beside it at z = 0, sampled every 1/64 m (binary fractions, so no round-off): the walls meet
-// the surface on sample points and depth, width and slopes are exact.
+// the surface on sample points and depth, floor depth, width and slopes are exact.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,6 +33,9 @@ TEST(FurrowProfile, VShapedFurrowIsMeasuredExactly) {
   EXPECT_NEAR(f.depth, 0.0625, 1e-15);
   EXPECT_NEAR(f.bottom_y, 0.0, 1e-15);
   EXPECT_NEAR(f.top_width, 0.0625 + 0.125, 1e-15);  // edges at y = 0.0625 and -0.125
+  // The floor, below half the depth (-1/32 m): the bottom (-4/64 m), one point up the left
+  // wall (-3/64) and three up the right one (-3.5/64, -3/64, -2.5/64): 16/64 m over five.
+  EXPECT_NEAR(f.floor_depth, 0.05, 1e-15);
   EXPECT_NEAR(f.left_slope, 45.0, 1e-9);
   EXPECT_NEAR(f.right_slope, std::atan(0.5) * 180 / M_PI, 1e-9);
 }
@@ -41,6 +44,7 @@ TEST(FurrowProfile, NoFurrowOrAnOpenSideIsReported) {
   const FurrowProfile flat = furrow_profile({{-0.1, 0.0}, {0.0, 0.001}, {0.1, 0.0}}, 0.0, 0.1);
   EXPECT_FALSE(flat.valid);
   EXPECT_NE(flat.note.find("no furrow"), std::string::npos);
+  EXPECT_TRUE(std::isnan(flat.floor_depth));
   // The left side never climbs back to the surface.
   const FurrowProfile open = furrow_profile(
       {{-0.05, 0.0}, {-0.03, -0.02}, {-0.01, -0.04}, {0.0, -0.05}, {0.02, -0.04}, {0.04, -0.03}},
@@ -81,6 +85,7 @@ TEST(FurrowProfile, AWallSteeperThanTheCellsIsTheLineAcrossIt) {
   EXPECT_NEAR(f.left_slope, std::atan(0.05 / 0.012) * 180 / M_PI, 1e-9);
   EXPECT_NEAR(f.right_slope, std::atan(0.05 / 0.012) * 180 / M_PI, 1e-9);
   EXPECT_NEAR(f.top_width, 0.144, 1e-12);
+  EXPECT_NEAR(f.floor_depth, 0.05, 1e-12);
 }
 
 TEST(FurrowProfile, FloorBumpsAreNotWall) {
@@ -95,6 +100,21 @@ TEST(FurrowProfile, FloorBumpsAreNotWall) {
   const FurrowProfile f = furrow_profile(s, 0.0, 0.1);
   EXPECT_TRUE(f.valid) << f.note;
   EXPECT_NEAR(f.depth, 0.07, 1e-12);
+  // The floor: the seven points below -35 mm (-70, -65, three of -50, -42, -40 mm), 52.4 mm
+  // deep on average where the lowest point makes 70 mm.
+  EXPECT_NEAR(f.floor_depth, 0.367 / 7, 1e-12);
   EXPECT_NEAR(f.left_slope, std::atan(0.065 / 0.024) * 180 / M_PI, 1e-9);
   EXPECT_NEAR(f.right_slope, std::atan(0.05 / 0.012) * 180 / M_PI, 1e-9);
+}
+
+TEST(FurrowProfile, TheFloorEndsAtItsWalls) {
+  // Four floor points (-50, -60, -52, -58 mm: 55 mm deep on average); a -45 mm point beyond a
+  // wall point above half the depth (-20 mm) is not floor (with it: 53 mm).
+  const std::vector<SurfacePoint> s{{-0.036, 0.0},   {-0.024, -0.050}, {-0.012, -0.060},
+                                    {0.000, -0.052}, {0.012, -0.058},  {0.024, -0.020},
+                                    {0.036, -0.045}, {0.048, 0.0}};
+  const FurrowProfile f = furrow_profile(s, 0.0, 0.1);
+  EXPECT_TRUE(f.valid) << f.note;
+  EXPECT_NEAR(f.depth, 0.06, 1e-12);
+  EXPECT_NEAR(f.floor_depth, 0.055, 1e-12);
 }

@@ -98,6 +98,7 @@ TEST(MetricsReport, FilesHoldEveryFigure) {
   vp::metrics::FurrowProfile f;
   f.station = 1.0;
   f.depth = 0.05;
+  f.floor_depth = 0.046;
   f.top_width = 0.15;
   f.left_slope = 45.0;
   f.right_slope = std::nan("");
@@ -118,6 +119,7 @@ TEST(MetricsReport, FilesHoldEveryFigure) {
   EXPECT_NEAR(j["seeds"][1]["cover"][0].as<double>(), -0.006, 1e-9);
   EXPECT_NEAR(j["seeds"][0]["t4"]["time"].as<double>(), 1.6, 1e-9);
   EXPECT_NEAR(j["displacements"][1]["compaction"]["mean"][2].as<double>(), -0.008, 1e-9);
+  EXPECT_NEAR(j["furrow"][0]["floor_depth"].as<double>(), 0.046, 1e-12);
   EXPECT_TRUE(j["furrow"][0]["right_slope_deg"].IsNull());  // NaN is written as null
   EXPECT_NEAR(j["furrow"][0]["section"][1][1].as<double>(), -0.05, 1e-9);
   const std::string csv = slurp(dir / "metrics.csv");

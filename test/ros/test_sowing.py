@@ -4,7 +4,8 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
   - the run ends by itself, exit 0, "run complete: outputs in DIR" last; seed states, seed
     markers, body wrenches and /tf (the seed tube's frame) arrive while it runs;
   - its outputs: coupling.csv, seeds.csv, summary.json and inputs/; no particle lost;
-  - the share works at the configured sowing depth (50 mm, within 15 %) once in the soil;
+  - the share works at the configured sowing depth (50 mm, within 15 %) once in the soil, and
+    the furrow the soil keeps behind it is that deep (its floor's median, within 15 %);
   - the first seeds the meter released left the tube (released at its inlet, up high) and came
     to rest in the furrow, below the original surface, within the share's width of the row;
   - the share's draught is positive, finite and steady after the entry (mean and spread
@@ -293,9 +294,11 @@ class Sowing(unittest.TestCase):
         self.assertAlmostEqual(spacing.quality_of_feed, 100.0 - expected_miss - expected_multiple)
         self.assertTrue(self.furrow and len(self.furrow[-1].profiles) == 1, "no furrow profile")
         f = self.furrow[-1].profiles[0]
-        print("furrow at x = %.2f m: depth %.1f mm, top width %.1f mm, walls %.1f / %.1f deg %s"
-              % (f.station, 1e3 * f.depth, 1e3 * f.top_width, f.left_slope, f.right_slope, f.note))
-        self.assertGreater(f.depth, 0.5 * SOWING_DEPTH)
+        print("furrow at x = %.2f m: floor %.1f mm deep (lowest point %.1f mm), top width %.1f mm, "
+              "walls %.1f / %.1f deg %s" % (f.station, 1e3 * f.floor_depth, 1e3 * f.depth,
+                                           1e3 * f.top_width, f.left_slope, f.right_slope, f.note))
+        self.assertLess(abs(f.floor_depth - SOWING_DEPTH), 0.15 * SOWING_DEPTH, f.floor_depth)
+        self.assertGreaterEqual(f.depth, f.floor_depth)
         self.assertTrue(self.metrics_markers, "no message on /metrics/markers")
 
 

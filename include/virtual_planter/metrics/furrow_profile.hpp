@@ -8,6 +8,11 @@
 // furrow_profile, relative to the original surface z = surface_z:
 //   bottom    the lowest point z_b of the section within |y| <= search_half_width;
 //   depth     surface_z - z_b;
+//   floor depth  surface_z - the mean height of the floor: the unbroken run of points around
+//             the bottom lower than z_b + depth / 2. The lowest point of a floor of spheres lies
+//             in a gap between them, a few millimetres below where the share ran, and the floor's
+//             cells fall in layers, which a median would jump between (docs/metrics.md); the
+//             floor's mean is the furrow's working depth;
 //   top width y_r - y_l, where the section, walked outward from the bottom on each side,
 //             first reaches surface_z (linear interpolation between cells);
 //   walls     on each side the run of points that climbs without a break (each higher than the
@@ -41,6 +46,7 @@ struct FurrowProfile {
   double time = 0.0;     // s, when the section was taken
   std::vector<SurfacePoint> section;
   double depth = 0.0;        // m
+  double floor_depth = 0.0;  // m
   double bottom_y = 0.0;     // m
   double top_width = 0.0;    // m
   double left_slope = 0.0;   // deg, the wall at y > bottom_y (y is left, REP-103)
