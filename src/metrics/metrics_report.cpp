@@ -216,6 +216,20 @@ std::string headline(const MetricsReport& r) {
                   1e3 * c.mean_abs.x(), 1e3 * c.mean_abs.y(), 1e3 * c.mean_abs.z());
     out += buf;
   }
+  int stations = 0;
+  double floor = 0.0, width = 0.0;
+  for (const FurrowProfile& f : r.furrow)
+    if (f.valid) {
+      ++stations;
+      floor += f.floor_depth;
+      width += f.top_width;
+    }
+  if (stations > 0) {
+    std::snprintf(buf, sizeof buf, "; furrow floor %.1f mm deep, %.0f mm wide at the top (%d %s)",
+                  1e3 * floor / stations, 1e3 * width / stations, stations,
+                  stations == 1 ? "station" : "stations, mean");
+    out += buf;
+  }
   return out;
 }
 

@@ -104,7 +104,14 @@ TEST(MetricsReport, FilesHoldEveryFigure) {
   f.right_slope = std::nan("");
   f.section = {{-0.1, 0.0}, {0.0, -0.05}};
   f.note = "right wall has fewer than two points";
-  const MetricsReport r = make_report(seeds, 0.75, 0.24, {f});
+  vp::metrics::FurrowProfile g = f;  // a valid station: the headline's furrow
+  g.valid = true;
+  g.station = 2.0;
+  const MetricsReport r = make_report(seeds, 0.75, 0.24, {f, g});
+  EXPECT_NE(vp::metrics::headline(r).find(
+                "; furrow floor 46.0 mm deep, 150 mm wide at the top (1 station)"),
+            std::string::npos)
+      << vp::metrics::headline(r);
   const auto dir = std::filesystem::temp_directory_path() / "vp_test_metrics_report";
   std::filesystem::create_directories(dir);
   vp::metrics::write_metrics_json((dir / "metrics.json").string(), r);

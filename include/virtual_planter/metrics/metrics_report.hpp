@@ -57,7 +57,8 @@ void write_metrics_csv(const std::string& path, const MetricsReport& r);
 
 // The console summary, e.g. "metrics: 10 of 14 seeds complete; final spacing mean 0.236 m,
 // sd 0.061 m, CV 25.9 %, multiples 0.0 %, misses 7.7 %, quality of feed 92.3 %, precision
-// 21.3 %; covering moved seeds by |dx| 12.3 mm, |dy| 2.1 mm, |dz| 4.0 mm, compaction by ...".
+// 21.3 %; covering moved seeds by |dx| 12.3 mm, |dy| 2.1 mm, |dz| 4.0 mm, compaction by ...;
+// furrow floor 54.8 mm deep, 112 mm wide at the top (3 stations, mean)" (the valid stations).
 std::string headline(const MetricsReport& r);
 
 }  // namespace vp::metrics
