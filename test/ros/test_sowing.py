@@ -5,7 +5,7 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
     markers, body wrenches and /tf (the seed tube's frame) arrive while it runs;
   - its outputs: coupling.csv, seeds.csv, summary.json and inputs/; no particle lost;
   - the share works at the configured sowing depth (50 mm, within 15 %) once in the soil, and
-    the furrow the soil keeps behind it is that deep (its floor's median, within 15 %);
+    the furrow the soil keeps behind it is that deep (its floor's mean height, within 15 %);
   - the first seeds the meter released left the tube (released at its inlet, up high) and came
     to rest in the furrow, below the original surface, within the share's width of the row;
   - the share's draught is positive, finite and steady after the entry (mean and spread
