@@ -8,10 +8,10 @@ run's mean uncertain by more than its spread over the square root of the steps s
 working depth (-z of the furrower frame, the share tip), the furrow the soil keeps (its floor's
 depth below the original surface and its top width, from the height-map sections of
 metrics.json, docs/metrics.md: the mean over the valid stations; "-" without, or for the depth
-where metrics.json predates `floor_depth`), the press wheel's spin, the
-wall time and awake particle-steps; then for each pair of runs: the differences in draught,
-share depth and furrow depth and the final positions of the seeds both released (mean and
-largest distance). Markdown on stdout.
+where metrics.json predates `floor_depth`), the press wheel's spin, the wall time and awake
+particle-steps; then for each pair of runs: the differences in draught, share depth and furrow
+depth and the final positions of the seeds both released (mean and largest distance). Markdown
+on stdout.
 With --summary, runs named KIND_BED (e.g. plain_bed3, streamed_bed3), the pairs are summed up
 instead of listed: for each kind its pairs on different beds (the spread of the bed), and for
 each two kinds their pairs on the same bed (what the kind changes): how many, the mean and
@@ -34,16 +34,23 @@ def stats(values):
     return m, math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
 
 
+def standard_error(values):
+    """Standard error of the mean of `values`: sample SD / sqrt(n); NaN for fewer than two."""
+    n = len(values)
+    if n < 2:
+        return float("nan")
+    m = sum(values) / n
+    return math.sqrt(sum((x - m) ** 2 for x in values) / (n - 1) / n)
+
+
 def block_error(values, times, block=0.2):
     """Standard error of the mean of `values` (sampled at `times`, s) from the means of
-    consecutive blocks `block` seconds long: SD(block means) / sqrt(blocks)."""
+    consecutive blocks `block` seconds long."""
     blocks = int((times[-1] - times[0]) / block) if values else 0
     if blocks < 2:
         return float("nan")
     per = len(values) // blocks
-    means = [sum(values[b * per:(b + 1) * per]) / per for b in range(blocks)]
-    m = sum(means) / blocks
-    return math.sqrt(sum((x - m) ** 2 for x in means) / (blocks - 1) / blocks)
+    return standard_error([sum(values[b * per:(b + 1) * per]) / per for b in range(blocks)])
 
 
 def block_means(values, times, start, block=0.2):
@@ -79,13 +86,14 @@ def load(run, entry):
     stations = [f for f in json.load(open(metrics))["furrow"] if f["valid"]] \
         if os.path.exists(metrics) else []
     draught = [-float(r["fx"]) for r in share]
+    times = [float(r["time"]) for r in share]
     return {
         "furrow": stats([f["floor_depth"] for f in stations])[0]
         if stations and all("floor_depth" in f for f in stations) else None,
         "width": stats([f["top_width"] for f in stations])[0] if stations else None,
         "draught": stats(draught),
-        "draught_error": block_error(draught, [float(r["time"]) for r in share]),
-        "blocks": block_means(draught, [float(r["time"]) for r in share], entry),
+        "draught_error": block_error(draught, times),
+        "blocks": block_means(draught, times, entry),
         "depth": stats([-float(r["z"]) for r in share])[0],
         "spin": stats([abs(float(r["wy"])) for r in wheel[len(wheel) // 2:]])[0] if wheel else 0.0,
         "seeds": final,
@@ -99,17 +107,13 @@ def compare(a, b):
     positions apart (mm, list), the paired standard error of the draught difference."""
     common = sorted(set(a["seeds"]) & set(b["seeds"]), key=int)
     keys = sorted(set(a["blocks"]) & set(b["blocks"]))
-    diff = [b["blocks"][k] - a["blocks"][k] for k in keys]
-    m = sum(diff) / len(diff) if diff else float("nan")
-    se = math.sqrt(sum((d - m) ** 2 for d in diff) / (len(diff) - 1) / len(diff)) \
-        if len(diff) > 1 else float("nan")
     return {
         "draught": b["draught"][0] - a["draught"][0],
         "depth": b["depth"] - a["depth"],
         "furrow": b["furrow"] - a["furrow"]
         if a["furrow"] is not None and b["furrow"] is not None else None,
         "apart": [1e3 * math.dist(a["seeds"][s], b["seeds"][s]) for s in common],
-        "error": se,
+        "error": standard_error([b["blocks"][k] - a["blocks"][k] for k in keys]),
     }
 
 
@@ -132,11 +136,10 @@ def summary(runs):
     for name, pairs in groups.items():
         n = len(pairs)
         d = [p["draught"] for p in pairs]
-        md = sum(d) / n
-        sd = math.sqrt(sum((x - md) ** 2 for x in d) / (n - 1) / n) if n > 1 else float("nan")
         f = [1e3 * abs(p["furrow"]) for p in pairs if p["furrow"] is not None]
         apart = [sum(p["apart"]) / len(p["apart"]) for p in pairs if p["apart"]]
-        signed = "%+.2f (SE %.2f)" % (md, sd) if name.endswith("same bed") else "-"
+        signed = "%+.2f (SE %.2f)" % (sum(d) / n, standard_error(d)) \
+            if name.endswith("same bed") else "-"
         print("| %s | %d | %.2f / %.2f | %s | %.2f | %s | %s |" % (
             name, n, sum(abs(x) for x in d) / n, max(abs(x) for x in d), signed,
             sum(p["error"] for p in pairs) / n,
