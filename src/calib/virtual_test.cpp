@@ -140,15 +140,16 @@ dem::InsertionResult pour_soil(dem::Simulation& sim, const VirtualTestSoil& soil
 }
 
 void write_curve_csv(const std::string& path, const Curve& curve) {
+  for (std::size_t i = 0; i < curve.rows.size(); ++i)
+    if (curve.rows[i].size() != curve.header.size())
+      throw std::runtime_error(path + ": row " + std::to_string(i) + " has " +
+                               std::to_string(curve.rows[i].size()) + " cells, the header " +
+                               std::to_string(curve.header.size()));
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   for (std::size_t j = 0; j < curve.header.size(); ++j) out << (j ? "," : "") << curve.header[j];
   out << '\n';
   for (std::size_t i = 0; i < curve.rows.size(); ++i) {
-    if (curve.rows[i].size() != curve.header.size())
-      throw std::runtime_error(path + ": row " + std::to_string(i) + " has " +
-                               std::to_string(curve.rows[i].size()) + " cells, the header " +
-                               std::to_string(curve.header.size()));
     for (std::size_t j = 0; j < curve.rows[i].size(); ++j)
       out << (j ? "," : "") << format_double(curve.rows[i][j]);
     out << '\n';

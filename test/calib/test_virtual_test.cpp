@@ -153,4 +153,5 @@ TEST(VirtualTest, CurveCsvRoundTrips) {
   EXPECT_EQ(t.rows, c.rows);
   std::filesystem::remove(path);
   EXPECT_THROW(write_curve_csv(path, Curve{{"a"}, {{1.0, 2.0}}}), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(path));  // a curve that does not fit leaves no file
 }

@@ -115,7 +115,7 @@ struct Curve {
 
 // Writes the header line and the rows, cells separated by ',', numbers with 17 significant
 // digits (csv_table.hpp, format_double). Throws std::runtime_error naming the path when it
-// cannot be written or a row's length differs from the header's.
+// cannot be written or a row's length differs from the header's; such a curve leaves no file.
 void write_curve_csv(const std::string& path, const Curve& curve);
 
 }  // namespace vp::calib
