@@ -8,7 +8,6 @@ soil surface (z = 0), mean and spread over the steps in which the body has trave
 every loop joint over the run. Markdown on stdout.
     /usr/bin/python3 scripts/working_depths.py [--entry M] [--package-root DIR] NAME=RUN_DIR ..."""
 import csv
-import math
 import os
 import re
 import struct

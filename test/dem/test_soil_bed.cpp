@@ -5,7 +5,6 @@
 // version are refused, and so are truncated, corrupt and foreign bed files, a damaged cached
 // one included.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,8 @@
 
 #include "virtual_planter/dem/dem_error.hpp"
 #include "virtual_planter/dem/soil_bed.hpp"
+
+#include "temp_files.hpp"
 
 using vp::dem::BedParameters;
 using vp::dem::SoilBed;
@@ -46,11 +47,11 @@ BedParameters narrow_bin() {
   return p;
 }
 
+// A folder of this test's own, removed when the program ends (temp_files.hpp).
 std::string temp_dir() {
-  const auto d =
-      std::filesystem::path(testing::TempDir()) / ("vp_beds_" + std::to_string(getpid()));
+  const std::string d = vp::test::temp_path("beds", "dir");
   std::filesystem::create_directories(d);
-  return d.string();
+  return d;
 }
 
 }  // namespace

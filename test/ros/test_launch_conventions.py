@@ -15,7 +15,6 @@ scripts/vp_launch, on the master of test/ros/launch_conventions.test):
 import os
 import signal
 import subprocess
-import tempfile
 import threading
 import time
 import unittest
@@ -28,7 +27,7 @@ import tf2_ros
 import yaml
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Empty
-from vp_launch_support import last_line, vp_launch, vp_launch_program
+from vp_launch_support import last_line, temp_dir, vp_launch, vp_launch_program
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 LAUNCH = os.path.join(PKG, "launch", "coupled.launch")
@@ -47,7 +46,7 @@ class LaunchConventions(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_launch_conventions", anonymous=True)
-        cls.dir = tempfile.mkdtemp(prefix="vp_launch_")
+        cls.dir = temp_dir(cls, "vp_launch_")
         cls.cache = os.path.join(cls.dir, "beds")
 
     def run_case(self, case, *extra):
@@ -203,7 +202,7 @@ class LaunchConventions(unittest.TestCase):
                      "config/rviz/plate_on_slider.rviz", "urdf/planter.urdf", "msg/BodyStates.msg",
                      "scripts/vp_exec"):
             self.assertTrue(os.path.isfile(os.path.join(share, part)), part)
-        run_dir = tempfile.mkdtemp(prefix="vp_install_run_")
+        run_dir = temp_dir(self, "vp_install_run_")
         out = os.path.join(run_dir, "out")
         # A clean environment: only the install space's setup.bash and this test's master.
         p = subprocess.run(

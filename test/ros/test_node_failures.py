@@ -7,7 +7,6 @@ lengthened so that the kill falls mid-run)."""
 import os
 import signal
 import subprocess
-import tempfile
 import time
 import unittest
 
@@ -15,6 +14,7 @@ import roslib.packages
 import rosgraph_msgs.msg
 import rospy
 import rostest
+from vp_launch_support import temp_dir
 
 STEP_TIMEOUT = 20.0  # s, ~step_timeout of both nodes
 
@@ -31,14 +31,14 @@ class NodeFailures(unittest.TestCase):
     def failed_start(self, node, *extra):
         # Under another name: private parameters given on the command line stay on the
         # parameter server and would reach the next node of the same name.
-        self.out = tempfile.mkdtemp(prefix="vp_bad_param_")
+        self.out = temp_dir(self, "vp_bad_param_")
         with open(os.path.join(self.out, node + ".log"), "w+") as log:
             rc = self.start(node, log, *extra, name=node + "_bad").wait(timeout=30)
             log.seek(0)
             return rc, log.read()
 
     def coupled_run(self, victim):
-        self.out = tempfile.mkdtemp(prefix="vp_node_failures_")
+        self.out = temp_dir(self, "vp_node_failures_")
         logs = {n: open(os.path.join(self.out, n + ".log"), "w+") for n in ("mbd_node", "dem_node")}
         procs = {n: self.start(n, logs[n]) for n in logs}
         clock = []
@@ -69,6 +69,8 @@ class NodeFailures(unittest.TestCase):
                 if p.poll() is None:
                     p.kill()
                     p.wait()
+            for log in logs.values():
+                log.close()
 
     def check(self, victim, topic):
         survivor, rc, waited, text = self.coupled_run(victim)

@@ -15,12 +15,11 @@
 import os
 import shutil
 import subprocess
-import tempfile
 import unittest
 
 import rospkg
 import rostest
-from vp_launch_support import package_program, workspace_program
+from vp_launch_support import package_program, temp_dir, workspace_program
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 RUNS = ["1.11_horse_tooth", "1.11_wedge", "1.47_horse_tooth", "1.47_wedge"]
@@ -41,7 +40,7 @@ def read(path):
 class Slurm(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.mkdtemp(prefix="vp_slurm_")
+        cls.dir = temp_dir(cls, "vp_slurm_")
         cls.cluster = os.path.join(cls.dir, "cluster")
         up = run(["bash", os.path.join(PKG, "scripts", "slurm_local.sh"), "start", cls.cluster],
                  timeout=120)
@@ -58,10 +57,6 @@ class Slurm(unittest.TestCase):
             run(["bash", os.path.join(PKG, "scripts", "slurm_local.sh"), "stop", cls.cluster])
         cls.dead = run(cls.sweep(os.path.join(cls.dir, "dead"), "1.11", "horse_tooth") +
                        ["--backend", "slurm", "--wait"], env=cls.env)
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.dir, ignore_errors=True)
 
     @classmethod
     def sweep(cls, out, speeds="1.11,1.47", shapes="horse_tooth,wedge"):

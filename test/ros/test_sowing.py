@@ -36,10 +36,8 @@ import math
 import os
 import random
 import re
-import signal
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 import unittest
@@ -50,7 +48,7 @@ import rospy
 import rostest
 import tf2_ros
 from virtual_planter.msg import BodyWrenches, FurrowProfiles, SeedEvents, SeedStates, Spacing
-from vp_launch_support import last_line, vp_launch_program, workspace_program
+from vp_launch_support import last_line, temp_dir, vp_launch_program, workspace_program
 from visualization_msgs.msg import Marker, MarkerArray
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
@@ -86,7 +84,7 @@ class Sowing(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_sowing", anonymous=True)
-        cls.dir = tempfile.mkdtemp(prefix="vp_sowing_")
+        cls.dir = temp_dir(cls, "vp_sowing_")
         cls.out = os.path.join(cls.dir, "out")
         cls.seed_msgs, cls.wrench_msgs, cls.marker_msgs = [], [], []
         cls.events, cls.spacing, cls.furrow, cls.metrics_markers = [], [], [], []

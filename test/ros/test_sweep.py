@@ -12,14 +12,13 @@ import math
 import os
 import signal
 import subprocess
-import tempfile
 import time
 import unittest
 
 import rosnode
 import rospkg
 import rostest
-from vp_launch_support import workspace_program
+from vp_launch_support import temp_dir, workspace_program
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 HEADER = ("speed,shape,seeds,cover_dx,cover_dy,cover_dz,compact_dx,compact_dy,compact_dz,"
@@ -68,7 +67,7 @@ def close(a, b):
 class Sweep(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.mkdtemp(prefix="vp_sweep_")
+        cls.dir = temp_dir(cls, "vp_sweep_")
         cls.out = os.path.join(cls.dir, "sweep")
         cls.cache = os.path.join(cls.dir, "beds")
         cls.stopped_rc, cls.stopped_text = stopped_in_second_run(cls.out, cls.cache)

@@ -1,8 +1,20 @@
-"""Helpers of the rostests that start runs with scripts/vp_launch and the other programs of the
-workspace's bin/ (test_launch_conventions.py, test_sowing.py, test_sweep.py; imported from the
-tests' own folder)."""
+"""Helpers of the rostests in test/ros (imported from the tests' own folder): the programs of the
+workspace (scripts/vp_launch and the rest of its bin/, the compiled tools of lib/), and the
+tests' temporary folders."""
 import os
+import shutil
 import subprocess
+import tempfile
+
+
+def temp_dir(case, prefix):
+    """A new folder <system temp>/<prefix>XXXXXXXX, removed with all in it once `case` is done:
+    a test (a TestCase: when the test ends) or a test class (a TestCase class: after its last
+    test, or when its setUpClass fails). A test's runs leave nothing behind in /tmp."""
+    path = tempfile.mkdtemp(prefix=prefix)
+    cleanup = case.addClassCleanup if isinstance(case, type) else case.addCleanup
+    cleanup(shutil.rmtree, path, ignore_errors=True)
+    return path
 
 
 def workspace_program(name):

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -40,4 +41,5 @@ TEST(PlanterModel, UnknownKeyAnywhereInThePlanterFileIsAnError) {
     EXPECT_EQ(std::string(e.what()),
               path + ": key 'seed_meter_typo' is not known here (misspelt or misplaced?)");
   }
+  std::filesystem::remove(path);
 }
