@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "virtual_planter/calib/csv_table.hpp"
+#include "virtual_planter/config/text_file.hpp"
 
 namespace vp::calib {
 
@@ -145,12 +145,7 @@ void collect_design_results(const std::string& design_csv, const std::vector<Des
   if (!missing.empty())
     throw std::runtime_error(results_csv + ": not written: the results of design runs " + missing +
                              " are missing (their tasks failed or have not run)");
-  const std::string temp = results_csv + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    if (!(out << text) || !out.flush()) throw std::runtime_error(temp + ": cannot write");
-  }
-  std::filesystem::rename(temp, results_csv);
+  vp::config::write_file_atomically(results_csv, text);
 }
 
 DesignRunSummary run_design(const std::string& design_csv, const std::vector<DesignFactor>& factors,

@@ -2,49 +2,21 @@
 #include "virtual_planter/dem/vtk_writer.hpp"
 
 #include <array>
-#include <cerrno>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <locale>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
+
+#include "virtual_planter/config/text_file.hpp"
 
 namespace vp::dem {
 
 namespace {
 
 constexpr int kDoubleDigits = 17;  // std::numeric_limits<double>::max_digits10
-
-// Writes `bytes` to "<path>.tmp" and renames it onto `path`; removes the temporary on failure.
-void write_file_atomically(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  std::ofstream out;
-  errno = 0;
-  out.open(tmp, std::ios::binary | std::ios::trunc);
-  if (!out.is_open()) {
-    const int err = errno;
-    throw std::runtime_error(path + ": cannot open \"" + tmp + "\" for writing" +
-                             (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
-  }
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (out.fail()) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": writing \"" + tmp + "\" failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename \"" + tmp + "\" onto it: " + ec.message());
-  }
-}
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -232,7 +204,7 @@ void write_particles_vtp(const std::string& path, const ParticleStore& p, double
                                [](std::size_t t, int) { return static_cast<std::int64_t>(t + 1); });
   doc.s() << "      </Verts>\n"
           << "    </Piece>\n";
-  write_file_atomically(path, doc.finish());
+  vp::config::write_file_atomically(path, doc.finish());
 }
 
 void write_mesh_vtp(const std::string& path, const MeshBody& body, double time,
@@ -273,7 +245,7 @@ void write_mesh_vtp(const std::string& path, const MeshBody& body, double time,
   });
   doc.s() << "      </Polys>\n"
           << "    </Piece>\n";
-  write_file_atomically(path, doc.finish());
+  vp::config::write_file_atomically(path, doc.finish());
 }
 
 void write_pvd(const std::string& path,
@@ -289,7 +261,7 @@ void write_pvd(const std::string& path,
       << xml_escape(file) << "\"/>\n";
   o << "  </Collection>\n"
     << "</VTKFile>\n";
-  write_file_atomically(path, xml.str());
+  vp::config::write_file_atomically(path, xml.str());
 }
 
 }  // namespace vp::dem
