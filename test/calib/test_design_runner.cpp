@@ -4,7 +4,6 @@
 // and joined into the same results file.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -15,17 +14,13 @@
 #include "virtual_planter/calib/design_runner.hpp"
 #include "virtual_planter/calib/response_surface.hpp"
 
+#include "temp_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using vp::calib::DesignFactor;
 using vp::calib::PairOverride;
-
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("vp_design_runner_" + std::to_string(getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // y = 10 + 3 mu - 2 gamma at the actual levels.
 double response(const std::vector<PairOverride>& levels) {
@@ -33,9 +28,9 @@ double response(const std::vector<PairOverride>& levels) {
 }
 
 TEST(DesignRunner, RunsEveryRowOnceAcrossAnInterruption) {
-  TempDir dir;
-  const std::string design = (dir.path / "ccd.csv").string();
-  const std::string results = (dir.path / "results.csv").string();
+  const fs::path dir = vp::test::temp_dir("design_runner");
+  const std::string design = (dir / "ccd.csv").string();
+  const std::string results = (dir / "results.csv").string();
   vp::calib::write_design_csv(
       design, vp::calib::central_composite(2, vp::calib::CcdType::kRotatable, 3), {});
   const std::vector<DesignFactor> factors = {
@@ -117,21 +112,21 @@ std::string read_all(const std::string& path) {
 }
 
 TEST(DesignRunner, RowsRunAsTasksJoinIntoTheFileOfAWholeRun) {
-  TempDir dir;
-  const std::string design = (dir.path / "ccd.csv").string();
+  const fs::path dir = vp::test::temp_dir("design_runner");
+  const std::string design = (dir / "ccd.csv").string();
   vp::calib::write_design_csv(
       design, vp::calib::central_composite(2, vp::calib::CcdType::kRotatable, 3), {});
   const std::vector<DesignFactor> factors = {
       vp::calib::parse_design_factor("X1=soil_steel.static_friction:0.2:0.8"),
       vp::calib::parse_design_factor("X2=soil_steel.surface_energy:0.5:2")};
-  const std::string whole = (dir.path / "whole.csv").string();
+  const std::string whole = (dir / "whole.csv").string();
   vp::calib::run_design(design, factors, "y", whole, response);
 
   // Run 2 is already in the joined file (a local run cut off after it); the others run alone.
-  const std::string joined = (dir.path / "results.csv").string();
+  const std::string joined = (dir / "results.csv").string();
   vp::calib::run_design(design, factors, "y", joined, response, {}, 1);
   vp::calib::run_design(design, factors, "y", joined, response, {}, 2);
-  const auto own = [&](long run) { return (dir.path / ("row_" + std::to_string(run))).string(); };
+  const auto own = [&](long run) { return (dir / ("row_" + std::to_string(run))).string(); };
   const std::vector<long> runs = vp::calib::design_runs(design);
   ASSERT_EQ(runs.size(), 11u);
   std::vector<long> expected_pending(runs.begin() + 2, runs.end());
@@ -170,9 +165,9 @@ TEST(DesignRunner, RowsRunAsTasksJoinIntoTheFileOfAWholeRun) {
 // appended to it; a design file with a ragged row or an empty one is refused the same way
 // before any row runs.
 TEST(DesignRunner, DamagedDesignOrResultsFilesAreRefusedByLine) {
-  TempDir dir;
-  const std::string design = (dir.path / "pb.csv").string();
-  const std::string results = (dir.path / "results.csv").string();
+  const fs::path dir = vp::test::temp_dir("design_runner");
+  const std::string design = (dir / "pb.csv").string();
+  const std::string results = (dir / "results.csv").string();
   vp::calib::write_design_csv(
       design, vp::calib::central_composite(2, vp::calib::CcdType::kRotatable, 1), {});
   const std::vector<DesignFactor> factors = {

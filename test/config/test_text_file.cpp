@@ -2,7 +2,6 @@
 // the path held, and one that fails (the folder missing, the path a folder) names the path,
 // leaves the path as it was and leaves no temporary.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <stdexcept>
@@ -11,18 +10,13 @@
 #include "virtual_planter/config/config_error.hpp"
 #include "virtual_planter/config/text_file.hpp"
 
+#include "temp_files.hpp"
+
 namespace fs = std::filesystem;
 using vp::config::read_text_file;
 using vp::config::write_file_atomically;
 
 namespace {
-
-struct TempDir {
-  fs::path path = fs::path(testing::TempDir()) /
-                  ("vp_text_file_" + std::to_string(static_cast<long>(getpid())));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // Message of the std::runtime_error that writing `bytes` to `path` throws.
 std::string write_error(const std::string& path, const std::string& bytes) {
@@ -36,8 +30,8 @@ std::string write_error(const std::string& path, const std::string& bytes) {
 }
 
 TEST(TextFile, AtomicWriteReplacesTheFileAndReadsBackByteForByte) {
-  const TempDir dir;
-  const std::string path = (dir.path / "table.csv").string();
+  const fs::path dir = vp::test::temp_dir("text_file");
+  const std::string path = (dir / "table.csv").string();
   const std::string bytes("a,b\n1,2\n\0\xff\r\n", 12);
   write_file_atomically(path, "old contents, longer than the new ones\n");
   write_file_atomically(path, bytes);
@@ -46,8 +40,8 @@ TEST(TextFile, AtomicWriteReplacesTheFileAndReadsBackByteForByte) {
 }
 
 TEST(TextFile, FailedWritesNameThePathAndLeaveNothingBehind) {
-  const TempDir dir;
-  const std::string missing = (dir.path / "no_such_folder" / "x.csv").string();
+  const fs::path dir = vp::test::temp_dir("text_file");
+  const std::string missing = (dir / "no_such_folder" / "x.csv").string();
   EXPECT_EQ(write_error(missing, "x")
                 .rfind(missing + ": cannot open \"" + missing +
                            ".tmp\" for writing: No such file or directory",
@@ -55,7 +49,7 @@ TEST(TextFile, FailedWritesNameThePathAndLeaveNothingBehind) {
             0u);
   EXPECT_FALSE(fs::exists(missing + ".tmp"));
   // The path is a folder that holds a file: the temporary is written, the rename fails.
-  const std::string folder = (dir.path / "results.csv").string();
+  const std::string folder = (dir / "results.csv").string();
   fs::create_directories(folder + "/inside");
   EXPECT_EQ(write_error(folder, "x").rfind(folder + ": cannot rename \"" + folder + ".tmp\"", 0),
             0u);

@@ -8,13 +8,12 @@
 #include <iostream>
 #include <memory>
 
-#include <unistd.h>
-
 #include "virtual_planter/coupling/coupled_run.hpp"
 #include "virtual_planter/coupling/coupling_error.hpp"
 #include "virtual_planter/coupling/run_checkpoint.hpp"
 
 #include "case_text.hpp"
+#include "temp_files.hpp"
 
 namespace {
 
@@ -27,15 +26,6 @@ using vp::test::replaced;
 
 const std::string kRoot = VP_SOURCE_DIR;
 
-struct TempDir {
-  TempDir() {
-    char tmpl[] = "/tmp/vp_ckp_XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string path;
-};
-
 void write_part(const CheckpointStore& store, const std::string& part, std::int64_t n) {
   vp::dem::BinaryWriter w = store.writer();
   w.put(n);
@@ -45,8 +35,8 @@ void write_part(const CheckpointStore& store, const std::string& part, std::int6
 // A checkpoint is complete once every part has its file; each part deletes only its own files
 // older than the newest complete one, so the newest complete checkpoint survives any order.
 TEST(CheckpointStore, NewestCompleteCheckpointIsFoundAndKept) {
-  TempDir dir;
-  const CheckpointStore store(dir.path, {"mbd", "dem"}, 42);
+  const std::string dir = vp::test::temp_dir("ckp");
+  const CheckpointStore store(dir, {"mbd", "dem"}, 42);
   EXPECT_FALSE(store.latest_complete());
   EXPECT_NE(error_of([&] { store.read_latest("mbd"); }).find("nothing to resume"),
             std::string::npos);
@@ -70,7 +60,7 @@ TEST(CheckpointStore, NewestCompleteCheckpointIsFoundAndKept) {
   EXPECT_EQ(r.get<std::int64_t>(), 20);
   r.finish();
   // Another run's key (another case or override) is refused, naming the file.
-  const CheckpointStore other(dir.path, {"mbd", "dem"}, 43);
+  const CheckpointStore other(dir, {"mbd", "dem"}, 43);
   const std::string e = error_of([&] { other.read_latest("dem"); });
   EXPECT_NE(e.find(store.path("dem", 20)), std::string::npos) << e;
   EXPECT_NE(e.find("checkpoint of another run"), std::string::npos) << e;
@@ -93,8 +83,8 @@ TEST(CheckpointStore, DueAtWholeMultiplesOfThePeriodBeforeTheEnd) {
 
 // A record resumed at a checkpoint's byte count drops what was written after it.
 TEST(RunRecords, ResumeCutsTheRecordBackToTheCheckpoint) {
-  TempDir dir;
-  const std::string path = dir.path + "/seeds.csv";
+  const std::string dir = vp::test::temp_dir("ckp");
+  const std::string path = dir + "/seeds.csv";
   std::int64_t kept = 0;
   {
     vp::coupling::SeedRecord r(path);
@@ -113,7 +103,7 @@ TEST(RunRecords, ResumeCutsTheRecordBackToTheCheckpoint) {
               vp::coupling::SeedRecord(path, kept + 10000);
             }).find("shorter than its checkpoint says"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { vp::coupling::SeedRecord(dir.path + "/none.csv", 0); }).find("missing"),
+  EXPECT_NE(error_of([&] { vp::coupling::SeedRecord(dir + "/none.csv", 0); }).find("missing"),
             std::string::npos);
 }
 
@@ -138,8 +128,8 @@ TEST(RunCheckpoint, RestoredSidesContinueBitwise) {
       vp::coupling::load_case(vp::config::ConfigNode::load_string(yaml, "case.yaml"), kRoot, kRoot);
   const std::string urdf = read_text(c.urdf_file);
   const auto shapes = vp::mbd::collision_shapes(urdf, "wheel.urdf", kRoot);
-  TempDir dir;
-  const CheckpointStore store(dir.path, {"run"}, vp::coupling::run_key(yaml, urdf));
+  const std::string dir = vp::test::temp_dir("ckp");
+  const CheckpointStore store(dir, {"run"}, vp::coupling::run_key(yaml, urdf));
   constexpr int kSaveAt = 250, kEnd = 400;
   std::vector<vp::coupling::StepWrenches> wrenches;
   std::vector<vp::coupling::StepStates> states;
@@ -219,8 +209,8 @@ TEST(RunCheckpoint, BlowUpStopsWithTheDiagnosticAndKeepsTheLastGoodCheckpoint) {
   c.checkpoint_interval = 0.0008;  // every 2 steps: the plate hits the beads within 5
   const std::string urdf = read_text(c.urdf_file);
   const auto shapes = vp::mbd::collision_shapes(urdf, "plate.urdf", kRoot);
-  TempDir dir;
-  const CheckpointStore store(dir.path, {"run"}, vp::coupling::run_key(yaml, urdf));
+  const std::string dir = vp::test::temp_dir("ckp");
+  const CheckpointStore store(dir, {"run"}, vp::coupling::run_key(yaml, urdf));
   auto run = [&](vp::coupling::MbdSide& mbd, vp::coupling::DemSide& dem) {
     return error_of([&] {
       vp::coupling::run_in_process(mbd, dem, [&](const auto& s, const auto&) {

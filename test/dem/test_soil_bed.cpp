@@ -47,13 +47,6 @@ BedParameters narrow_bin() {
   return p;
 }
 
-// A folder of this test's own, removed when the program ends (temp_files.hpp).
-std::string temp_dir() {
-  const std::string d = vp::test::temp_path("beds", "dir");
-  std::filesystem::create_directories(d);
-  return d;
-}
-
 }  // namespace
 
 TEST(SoilBed, NarrowBinSettlesToARandomPacking) {
@@ -85,7 +78,7 @@ TEST(SoilBed, NarrowBinSettlesToARandomPacking) {
 }
 
 TEST(SoilBed, SaveLoadAndCache) {
-  const std::string dir = temp_dir();
+  const std::string dir = vp::test::temp_dir("beds");
   BedParameters p = narrow_bin();
   p.settle_time = 0.05;
   p.relax_time = 0.0;
@@ -167,7 +160,7 @@ void write_bytes(const std::string& path, const std::string& data) {
 // the reason; a damaged file in the cache is not made again silently either: the error says it
 // is the cache's and that deleting it makes the bed again (nothing is generated).
 TEST(SoilBed, DamagedBedFilesAreRefusedByName) {
-  const std::string dir = temp_dir() + "/damaged";
+  const std::string dir = vp::test::temp_dir("beds") + "/damaged";
   std::filesystem::create_directories(dir);
   SoilBed bed;  // a small hand-made bed: no settling needed for the file checks
   bed.params = narrow_bin();

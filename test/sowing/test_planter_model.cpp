@@ -3,12 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "virtual_planter/config/config_error.hpp"
 #include "virtual_planter/sowing/planter_model.hpp"
+
+#include "temp_files.hpp"
 
 TEST(PlanterModel, MeterReleasesOneSeedPerSpacingOfTravel) {
   const std::string root = VP_SOURCE_DIR;
@@ -32,7 +33,7 @@ TEST(PlanterModel, UnknownKeyAnywhereInThePlanterFileIsAnError) {
   const std::string root = VP_SOURCE_DIR;
   std::stringstream text;
   text << std::ifstream(root + "/config/planter.yaml").rdbuf();
-  const std::string path = testing::TempDir() + "/planter_bad.yaml";
+  const std::string path = vp::test::temp_path("planter", "bad.yaml");
   std::ofstream(path) << text.str() << "\nseed_meter_typo: 1\n";
   try {
     vp::sowing::PlanterModel m(path, root + "/urdf/planter.urdf", root, 0.24);
@@ -41,5 +42,4 @@ TEST(PlanterModel, UnknownKeyAnywhereInThePlanterFileIsAnError) {
     EXPECT_EQ(std::string(e.what()),
               path + ": key 'seed_meter_typo' is not known here (misspelt or misplaced?)");
   }
-  std::filesystem::remove(path);
 }

@@ -8,7 +8,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,6 +20,8 @@
 #include "virtual_planter/sowing/part_meshes.hpp"
 #include "virtual_planter/sowing/planter_geometry.hpp"
 #include "virtual_planter/sowing/planter_urdf.hpp"
+
+#include "temp_files.hpp"
 
 #if __has_include(<urdf_parser/urdf_parser.h>)
 #include <urdf_parser/urdf_parser.h>
@@ -44,20 +45,6 @@ std::string read_bytes(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
-
-// A fresh temporary directory, removed at destruction.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() /
-           ("vp_planter_" + tag + "_" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 std::set<std::string> stl_names(const fs::path& dir) {
   std::set<std::string> out;
@@ -94,24 +81,24 @@ std::string error_of(const std::string& yaml) {
 
 TEST(PlanterUrdf, CommittedFilesAreWhatTheGeneratorMakesOfTheConfig) {
   const PlanterGeometry g = load_planter_geometry_file(kConfig.string());
-  TempDir a("a"), b("b");
-  generate_planter(g, a.path.string());
-  generate_planter(g, b.path.string());
+  const fs::path a = vp::test::temp_dir("planter_a"), b = vp::test::temp_dir("planter_b");
+  generate_planter(g, a.string());
+  generate_planter(g, b.string());
   // Deterministic: twice the same bytes.
-  EXPECT_EQ(read_bytes(a.path / "planter.urdf"), read_bytes(b.path / "planter.urdf"));
-  const std::set<std::string> generated = stl_names(a.path / "meshes");
+  EXPECT_EQ(read_bytes(a / "planter.urdf"), read_bytes(b / "planter.urdf"));
+  const std::set<std::string> generated = stl_names(a / "meshes");
   EXPECT_EQ(generated.size(), 13u);
   for (const std::string& name : generated)
-    EXPECT_EQ(read_bytes(a.path / "meshes" / name), read_bytes(b.path / "meshes" / name)) << name;
+    EXPECT_EQ(read_bytes(a / "meshes" / name), read_bytes(b / "meshes" / name)) << name;
   // Identical to the committed model; regenerate with
   //   vp_generate_planter config/planter.yaml urdf
   // after editing config/planter.yaml.
   ASSERT_TRUE(fs::exists(kUrdfDir / "planter.urdf"));
-  EXPECT_TRUE(read_bytes(a.path / "planter.urdf") == read_bytes(kUrdfDir / "planter.urdf"))
+  EXPECT_TRUE(read_bytes(a / "planter.urdf") == read_bytes(kUrdfDir / "planter.urdf"))
       << "urdf/planter.urdf is stale: run vp_generate_planter config/planter.yaml urdf";
   EXPECT_EQ(stl_names(kUrdfDir / "meshes"), generated);
   for (const std::string& name : generated)
-    EXPECT_TRUE(read_bytes(a.path / "meshes" / name) == read_bytes(kUrdfDir / "meshes" / name))
+    EXPECT_TRUE(read_bytes(a / "meshes" / name) == read_bytes(kUrdfDir / "meshes" / name))
         << "urdf/meshes/" << name << " is stale";
 }
 

@@ -1,5 +1,6 @@
-// Test support: unique temporary file names per test, removed (with any ".tmp" sibling) when
-// the test program exits, and reading a whole file.
+// Test support of every gtest (test/ is on their include path): unique temporary file and
+// folder names per test, removed (with any ".tmp" sibling) when the test program exits, and
+// reading a whole file.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -35,6 +36,15 @@ inline std::string temp_path(const std::string& tag, const std::string& suffix) 
               std::to_string(static_cast<long>(getpid())) + "_" + suffix))
           .string();
   files.paths.push_back(path);
+  return path;
+}
+
+// A new empty folder <test temp dir>/vp_<tag>_<suite>_<test>_<pid>_dir, removed with all in it
+// when the test program exits.
+inline std::string temp_dir(const std::string& tag) {
+  const std::string path = temp_path(tag, "dir");
+  std::filesystem::remove_all(path);
+  std::filesystem::create_directories(path);
   return path;
 }
 
