@@ -36,7 +36,9 @@ std::uint64_t fnv1a(const char* p, std::size_t n) {
 
 void BinaryWriter::save(const std::string& path, const char (&magic)[9],
                         std::uint32_t version) const {
-  const std::string tmp = path + ".tmp";
+  // A temporary of this process's own: the runs of a sweep that fill one bed cache at once
+  // each write and rename their own (the same bytes), never into one another's.
+  const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw DemError(path + ": cannot open for writing");

@@ -3,8 +3,10 @@
 // bin below the surface; a saved bed (its lost count included) loads back identical; the cache
 // generates once and then loads; a bin smaller than its particles and a bed file of another
 // version are refused, and so are truncated, corrupt and foreign bed files, a damaged cached
-// one included.
+// one included; two processes saving one bed file at once both succeed.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -119,6 +121,41 @@ TEST(SoilBed, SaveLoadAndCache) {
               path + ": bed file format version 7, this program reads version 2");
   }
   std::filesystem::remove_all(dir);
+}
+
+// Runs of a sweep started at once fill one bed cache with the same bed: two processes saving
+// one path over and over both succeed, and the file is whole (a shared temporary made one of
+// them fail to rename, or remove the other's).
+TEST(SoilBed, TwoProcessesSavingOneBedAtOnceBothSucceed) {
+  const std::string path = vp::test::temp_dir("beds") + "/shared.vpbed";
+  SoilBed bed;
+  bed.params = narrow_bin();
+  bed.material = soil().material(0);
+  for (int k = 0; k < 2000; ++k) {
+    bed.position.push_back(Vec3(1e-4 * k, 0.0, -0.01));
+    bed.radius.push_back(0.002);
+  }
+  auto save_often = [&] {
+    int failed = 0;
+    for (int n = 0; n < 100; ++n) try {
+        vp::dem::save_bed(path, bed);
+      } catch (const vp::dem::DemError&) {
+        ++failed;
+      }
+    return failed;
+  };
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) _exit(save_often() == 0 ? 0 : 1);
+  const int failed = save_often();
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_EQ(failed, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the other process failed";
+  EXPECT_EQ(vp::dem::load_bed(path).position, bed.position);
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+    EXPECT_EQ(e.path().string(), path);  // no temporary left behind
 }
 
 TEST(SoilBed, BinSmallerThanItsParticlesIsRefused) {

@@ -43,7 +43,8 @@ class BinaryWriter {
     data_.append(s);
   }
   const std::string& bytes() const { return data_; }
-  // Writes magic, version, payload and checksum to `path` atomically: a temporary file, fsync,
+  // Writes magic, version, payload and checksum to `path` atomically: a temporary file
+  // ("<path>.tmp.<pid>", so that processes saving one path at once never share it), fsync,
   // rename, fsync of the folder, so a kill or crash at any moment leaves the previous file or
   // the whole new one, never a half file under the real name.
   void save(const std::string& path, const char (&magic)[9], std::uint32_t version) const;
