@@ -20,30 +20,10 @@ import os
 import re
 import sys
 
+from run_parts import body_rows, on_the_soil, rim_speed_ratio, stats
+
 RADIUS = 0.13  # m, config/planter.yaml: press_wheel.diameter 260 mm
 WIDTH = 0.15  # m, config/planter.yaml: press_wheel.width
-
-
-def stats(values):
-    m = sum(values) / len(values)
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / len(values))
-
-
-def wheel_rows(run):
-    with open(os.path.join(run, "coupling.csv")) as f:
-        return [r for r in csv.DictReader(f) if r["body"] == "press_wheel"]
-
-
-def on_the_soil(rows, after):
-    """(the time the wheel first touches the soil, None if never; its rows from `after` s later
-    on)."""
-    touch = next((float(r["time"]) for r in rows if float(r["fz"]) > 0.0), None)
-    return touch, [r for r in rows if touch is not None and float(r["time"]) >= touch + after]
-
-
-def rim_speed_ratio(row, radius=RADIUS):
-    """omega_y r / v_x of a coupling.csv row (1: rolling; below 1: skidding)."""
-    return float(row["wy"]) * radius / float(row["vx"])
 
 
 def front_contact(run, rows, since, radius, width):
@@ -89,7 +69,7 @@ def main():
     fronts = []
     for item in a.runs:
         name, _, run = item.partition("=")
-        rows = wheel_rows(run)
+        rows = body_rows(run, "press_wheel")
         touch, on = on_the_soil(rows, a.after)
         if not on:
             sys.exit("press_wheel.py: %s: the press wheel is not on the soil for %g s" %

@@ -22,7 +22,9 @@ launch/sowing.launch and scripts/vp_launch, on the master of test/ros/sowing.tes
     complete"), publishing the bag's /clock and metrics;
   - vp_report on the bag: report.json and metrics.csv equal the live metrics.json and
     metrics.csv byte for byte, draught.csv is the coupling record's -F_x of every body at every
-    step, report.md and the six plots are written; on a missing path, a bag without the run's
+    step, parts.csv holds every body with the share at the sowing depth and the press wheel's
+    depth, draught, load and rim speed ratio as the record gives them, report.md and the six
+    plots are written; on a missing path, a bag without the run's
     topics, an empty bag and a truncated bag it exits 1 with one line naming the bag and what is
     missing, and leaves the output folder as it was;
   - kill and resume: a second run of the same case is killed with SIGKILL (vp_launch and every
@@ -53,8 +55,9 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 PKG = rospkg.RosPack().get_path("virtual_planter")
 sys.path.insert(0, os.path.join(PKG, "scripts"))
-import press_wheel  # noqa: E402 (scripts/ is not a package)
+import run_parts  # noqa: E402 (scripts/ is not a package)
 SOWING_DEPTH = 0.05  # m, config/planter.yaml
+PRESS_WHEEL_RADIUS = 0.13  # m, config/planter.yaml: press_wheel.diameter 260 mm
 SHARE_HALF_WIDTH = 0.06  # m
 ENTRY = 0.3  # s: the share has entered the bin (it starts 20 mm before it at 1.11 m/s)
 DISC_RADIUS = 0.15  # m, config/planter.yaml: covering discs of 300 mm (link frame at the centre)
@@ -225,12 +228,12 @@ class Sowing(unittest.TestCase):
         # issue asks within 10 % of v/r; the drum skids 15-25 % as it flattens the ridge the
         # discs leave, in soil of the assumed soil-soil set (docs/benchmarks.md, "The press
         # wheel", "What sets the drum's skid"), so 0.7 is the bound here.
-        # The measure of scripts/press_wheel.py, which docs/benchmarks.md reports.
-        touch, on = press_wheel.on_the_soil(press_wheel.wheel_rows(self.out), 0.4)
+        # The measure of scripts/run_parts.py, which vp_report and docs/benchmarks.md report.
+        touch, on = run_parts.on_the_soil(run_parts.body_rows(self.out, "press_wheel"), 0.4)
         self.assertIsNotNone(touch, "the press wheel never touched the soil")
         self.assertGreater(len(on), 1000, "the wheel touched the soil at %.3f s only" % touch)
         load, _ = stats([float(r["fz"]) for r in on])
-        ratio, spread = stats([press_wheel.rim_speed_ratio(r) for r in on])
+        ratio, spread = stats([run_parts.rim_speed_ratio(r, PRESS_WHEEL_RADIUS) for r in on])
         print("press wheel: on the soil from %.3f s, load %.1f N, omega r / v %.3f (spread %.3f)"
               % (touch, load, ratio, spread))
         self.assertGreater(load, 50.0)
@@ -357,10 +360,38 @@ class Sowing(unittest.TestCase):
             md = f.read()
         self.assertIn("| final | ", md)
         self.assertIn("| furrower | ", md)
+        self.check_parts(record, rows(os.path.join(out, "parts.csv")), md)
         for png in ("seeds_top", "seeds_side", "displacements", "furrow", "spacing", "draught"):
             with open(os.path.join(out, png + ".png"), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
         self.assertFalse([n for n in os.listdir(self.dir) if n.startswith(".vp_report_")])
+
+    def check_parts(self, record, parts, md):
+        # parts.csv against what the record gives directly: every body once, in its order; the
+        # share at the sowing depth (its tip is its lowest point: the link origin); the press
+        # wheel's lowest point under its axle, r below it (a cylinder about y), over the steps
+        # with the axle 0.2 m into the bin, its draught and load the record's over those steps,
+        # and its rim speed ratio that of test_press_wheel_rolls_once_on_the_soil.
+        bodies = [r["body"] for r in record if r["step"] == record[0]["step"]]
+        self.assertEqual([p["part"] for p in parts], bodies)
+        part = {p["part"]: p for p in parts}
+        share = part["furrower"]
+        self.assertLess(abs(float(share["depth_mean"]) - SOWING_DEPTH), 0.002, share)
+        wheel = [r for r in record if r["body"] == "press_wheel" and float(r["x"]) >= 0.2]
+        p = part["press_wheel"]
+        # (the lowest vertex of the 64-sided rim lies within 6.4 mm of the axle's x, and within
+        # its sagitta, 0.16 mm, of r below it: about 20 steps more or less)
+        self.assertLess(abs(int(p["steps"]) - len(wheel)), 30, p)
+        for key, values, tol in (
+                ("depth_mean", [PRESS_WHEEL_RADIUS - float(r["z"]) for r in wheel], 3e-4),
+                ("draught_mean", [-float(r["fx"]) for r in wheel], 1.0),
+                ("load_mean", [float(r["fz"]) for r in wheel], 1.0)):
+            self.assertLess(abs(float(p[key]) - stats(values)[0]), tol, (key, p))
+        _, on = run_parts.on_the_soil(run_parts.body_rows(self.out, "press_wheel"), 0.4)
+        ratio, _ = stats([run_parts.rim_speed_ratio(r, PRESS_WHEEL_RADIUS) for r in on])
+        self.assertLess(abs(float(p["rim_speed_ratio"]) - ratio), 0.002, p)
+        self.assertIn("its rim turns at omega r / v = %.3f" % float(p["rim_speed_ratio"]), md)
+        self.assertEqual([n for n, q in part.items() if q["rim_speed_ratio"]], ["press_wheel"])
 
     def test_report_refuses_bad_bags_and_leaves_the_output_as_it_was(self):
         bad = os.path.join(self.dir, "bad")

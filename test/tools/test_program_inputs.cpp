@@ -388,6 +388,8 @@ TEST(ProgramInputs, ReportRefusesADamagedRunFolder) {
        csv.string() + ":3: 5 cells, the header has 22 columns (a cut-off or damaged line)"},
       {header + row1 + "1,0.0003,share,0,0,0,1,0,0,0,0,0,0,0,0,0,abc,0,0,0,0,0\n",
        small_metrics_json(), csv.string() + ":3: column 'fx': 'abc' is not a finite number"},
+      {header + row1 + "1,0.0003,share,0,0,0,1,0,0,0,0,0,0,0,nan,0,-6,0,0,0,0,0\n",
+       small_metrics_json(), csv.string() + ":3: column 'wy': 'nan' is not a finite number"},
       {"step,time,body,x\n0,0,share,0\n", small_metrics_json(),
        csv.string() + ": no column fx (columns: step,time,body,x)"},
       {"", small_metrics_json(), csv.string() + ": empty file"},
