@@ -411,6 +411,34 @@ TEST(ProgramInputs, ReportRefusesADamagedRunFolder) {
   fs::remove_all(dir);
 }
 
+// A run folder whose inputs/robot_description.urdf names a mesh that is not in the package: the
+// parts' table cannot be made, and the report says which mesh and which URDF.
+TEST(ProgramInputs, ReportNamesAMissingMeshOfTheParts) {
+  const fs::path dir = temp_dir(), run_dir = dir / "run", out = dir / "report";
+  fs::create_directories(run_dir / "inputs");
+  write_file(run_dir / "coupling.csv",
+             "step,time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n"
+             "0,0,share,0,0,0,1,0,0,0,0,0,0,0,0,0,-5,0,0,0,0,0\n");
+  write_file(run_dir / "metrics.json", small_metrics_json());
+  const fs::path urdf = run_dir / "inputs" / "robot_description.urdf";
+  write_file(urdf,
+             "<robot name=\"r\"><link name=\"share\"><visual><geometry><mesh filename=\""
+             "package://virtual_planter/urdf/meshes/no_such_part.stl\"/></geometry></visual>"
+             "</link></robot>\n");
+  const Result r = run("/usr/bin/python3 " + kSource + "/scripts/vp_report " + run_dir.string() +
+                           " --output " + out.string(),
+                       dir);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("vp_report: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("/urdf/meshes/no_such_part.stl: No such file or directory (a mesh that " +
+                       urdf.string() + " names)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(lines_of(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
 // Stands in for vp_launch in bin/: writes a run's metrics.json (a copy of dir/metrics.json) and
 // summary.json into output:= and logs its arguments, one call per line, in dir/calls.txt.
 void write_stand_in_launch(const fs::path& bin, const fs::path& dir) {
