@@ -20,7 +20,7 @@ import os
 import re
 import sys
 
-from run_parts import body_rows, on_the_soil, rim_speed_ratio, stats
+from run_parts import on_the_soil, records, rim_speed_ratio, stats
 
 RADIUS = 0.13  # m, config/planter.yaml: press_wheel.diameter 260 mm
 WIDTH = 0.15  # m, config/planter.yaml: press_wheel.width
@@ -69,7 +69,7 @@ def main():
     fronts = []
     for item in a.runs:
         name, _, run = item.partition("=")
-        rows = body_rows(run, "press_wheel")
+        rows = records(run).get("press_wheel", [])
         touch, on = on_the_soil(rows, a.after)
         if not on:
             sys.exit("press_wheel.py: %s: the press wheel is not on the soil for %g s" %

@@ -59,21 +59,24 @@ def wheel_radius(vertices):
     return float(np.sqrt(vertices[:, 0] ** 2 + vertices[:, 2] ** 2).max())
 
 
-def body_rows(run, body):
-    """The coupling record's rows (dicts of strings) of one body, in time order."""
-    with open(os.path.join(run, "coupling.csv")) as f:
-        return [r for r in csv.DictReader(f) if r["body"] == body]
-
-
-def in_the_soil(run, meshes, entry):
-    """{body: [(row, working depth (m))]} of the record's rows in which the body's lowest point
-    lies at least `entry` metres past the bin's front face."""
+def records(run):
+    """{body: its rows of the run's coupling.csv (dicts of strings), in time order}, the bodies
+    in the record's order."""
     out = {}
     with open(os.path.join(run, "coupling.csv")) as f:
         for r in csv.DictReader(f):
-            body = r["body"]
-            if body not in meshes:
-                continue
+            out.setdefault(r["body"], []).append(r)
+    return out
+
+
+def in_the_soil(rows, meshes, entry):
+    """{body: [(row, working depth (m))]} of the rows ({body: rows}, as records gives) in which
+    the body's lowest point lies at least `entry` metres past the bin's front face."""
+    out = {}
+    for body, body_rows in rows.items():
+        if body not in meshes:
+            continue
+        for r in body_rows:
             p = np.array([float(r[k]) for k in ("x", "y", "z")])
             q = (float(r[k]) for k in ("qw", "qx", "qy", "qz"))
             world = meshes[body] @ rotation(*q).T + p

@@ -11,12 +11,12 @@ import sys
 
 import numpy as np
 
-from run_parts import in_the_soil, link_meshes
+from run_parts import in_the_soil, link_meshes, records
 
 
 def load(run, root, entry):
     depths = {body: [d for _, d in rows]
-              for body, rows in in_the_soil(run, link_meshes(run, root), entry).items()}
+              for body, rows in in_the_soil(records(run), link_meshes(run, root), entry).items()}
     gaps = {}
     path = os.path.join(run, "joints.csv")
     if os.path.exists(path):

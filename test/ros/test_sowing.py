@@ -229,7 +229,7 @@ class Sowing(unittest.TestCase):
         # discs leave, in soil of the assumed soil-soil set (docs/benchmarks.md, "The press
         # wheel", "What sets the drum's skid"), so 0.7 is the bound here.
         # The measure of scripts/run_parts.py, which vp_report and docs/benchmarks.md report.
-        touch, on = run_parts.on_the_soil(run_parts.body_rows(self.out, "press_wheel"), 0.4)
+        touch, on = run_parts.on_the_soil(run_parts.records(self.out)["press_wheel"], 0.4)
         self.assertIsNotNone(touch, "the press wheel never touched the soil")
         self.assertGreater(len(on), 1000, "the wheel touched the soil at %.3f s only" % touch)
         load, _ = stats([float(r["fz"]) for r in on])
@@ -387,7 +387,7 @@ class Sowing(unittest.TestCase):
                 ("draught_mean", [-float(r["fx"]) for r in wheel], 1.0),
                 ("load_mean", [float(r["fz"]) for r in wheel], 1.0)):
             self.assertLess(abs(float(p[key]) - stats(values)[0]), tol, (key, p))
-        _, on = run_parts.on_the_soil(run_parts.body_rows(self.out, "press_wheel"), 0.4)
+        _, on = run_parts.on_the_soil([r for r in record if r["body"] == "press_wheel"], 0.4)
         ratio, _ = stats([run_parts.rim_speed_ratio(r, PRESS_WHEEL_RADIUS) for r in on])
         self.assertLess(abs(float(p["rim_speed_ratio"]) - ratio), 0.002, p)
         self.assertIn("its rim turns at omega r / v = %.3f" % float(p["rim_speed_ratio"]), md)
